@@ -1,0 +1,55 @@
+// eyesim: the offscreen command-line tool. It parses, calls the engine, reports; every
+// subcommand lives in its own cmd_*.cpp. Errors become one message and an exit code (SPEC §4).
+#include <algorithm>
+#include <cstdio>
+#include <exception>
+#include <utility>
+#include <vector>
+
+#include "app/cli/commands.h"
+#include "core/error.h"
+
+namespace eyesim::cli {
+namespace {
+std::vector<std::pair<int, CommandRegistrar>>& registry() {
+    static std::vector<std::pair<int, CommandRegistrar>> commands;
+    return commands;
+}
+} // namespace
+
+bool registerCommand(int order, CommandRegistrar registrar) {
+    registry().emplace_back(order, registrar);
+    return true;
+}
+} // namespace eyesim::cli
+
+int main(int argc, char** argv) {
+    CLI::App app{"eyesim: renders what one particular person sees, through a ray-traced model of their eye"};
+    app.require_subcommand(1);
+    auto commands = eyesim::cli::registry();
+    std::sort(commands.begin(), commands.end(),
+              [](const auto& a, const auto& b) { return a.first < b.first; });
+    for (const auto& [order, registrar] : commands) registrar(app);
+
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::CallForHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::CallForAllHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::ParseError& e) {
+        // CLI11's messages name the flag, the value and the check that failed.
+        std::fprintf(stderr, "eyesim: %s\n", e.what());
+        return eyesim::kExitBadInput;
+    } catch (const eyesim::InputError& e) {
+        std::fprintf(stderr, "eyesim: %s\n", e.what());
+        return eyesim::kExitBadInput;
+    } catch (const eyesim::BackendError& e) {
+        std::fprintf(stderr, "eyesim: no usable GL backend: %s\n", e.what());
+        return eyesim::kExitNoBackend;
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "eyesim: internal error: %s\n", e.what());
+        return eyesim::kExitInternal;
+    }
+    return eyesim::kExitOk;
+}
