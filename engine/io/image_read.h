@@ -1,0 +1,35 @@
+// Reads any image OpenImageIO can decode (PNG, JPEG, TIFF, EXR, HDR, BMP, TGA, ...) into the
+// scene's RGBA8 sRGB texture form.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <filesystem>
+#include <span>
+#include <string>
+
+#include "scene/scene.h"
+
+namespace eyesim::io {
+
+// Decoded-size limits, checked from the file header before any pixel memory is allocated.
+inline constexpr int kMaxImageDimensionPx = 16384;
+inline constexpr std::size_t kMaxImageDecodedBytes = std::size_t{256} << 20; // RGBA8 bytes
+
+// Reads the first subimage of `path`. Conversion to RGBA8 sRGB:
+//  - 8- and 16-bit integer images are taken as sRGB-encoded and rescaled to 8 bits;
+//  - floating-point images (EXR, HDR, float TIFF) are taken as linear unless the file says sRGB,
+//    clamped to [0, 1] and sRGB-encoded (IEC 61966-2-1);
+//  - 1 channel → grey, 2 → grey + alpha, 3 → RGB with opaque alpha, 4+ → the first four.
+// Texture::name is the path. Throws InputError "FILE: reason" (OIIO's reason where it gives
+// one) for a missing, unreadable, undecodable, deep or oversized image.
+[[nodiscard]] scene::Texture readImage(const std::filesystem::path& path);
+
+// The same for an encoded image held in memory (e.g. a glTF image in a buffer view or data
+// URI). `name` is used in messages and as Texture::name; `mimeType` ("image/png",
+// "image/jpeg", or empty to detect from the bytes) picks the decoder.
+[[nodiscard]] scene::Texture readImageFromMemory(std::span<const std::uint8_t> bytes,
+                                                 const std::string& name,
+                                                 const std::string& mimeType = {});
+
+} // namespace eyesim::io
