@@ -22,8 +22,9 @@ struct EyeBlock {
     vec4 lens;        // 32 bytes: spectacle lens power matrix in eye space (same order); zero when none worn
     vec4 pupil;       // 48 bytes: x = pupil radius (m), y = lens vertex distance (m, lens plane z = −y),
                       //           z = Stiles–Crawford ρ (1/mm², 0 = off), w = Zernike pupil radius (m)
-    vec4 retina;      // 64 bytes: x, y = chief-ray slope per pixel (x to the right, y downward in the image);
-                      //           z, w = chief-ray slope of the top-left pixel's centre
+    vec4 retina;      // 64 bytes: x, y = chief-ray slope step per pixel along image x (right) and image y (down):
+                      //           x > 0, y < 0 (image up = eye +Y); z, w = chief-ray slope of the top-left
+                      //           pixel's centre (es_chiefSlope in eye_rays.h)
     uvec4 sampling;   // 80 bytes: x = ES_SAMPLER_*, y = pupil samples per frame, z = rings n, w = diameters m
     uvec4 frame;      // 96 bytes: x = frame index, y = seed, z = Zernike term count, w = LCA band count
     vec4 lcaBands[ES_MAX_LCA_BANDS];   // x = chromatic refractive error (D, Rx sign: F_band = F − x·I),
