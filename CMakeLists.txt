@@ -32,7 +32,9 @@ find_package(glm REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(embree 3 REQUIRED)
-find_package(OpenImageIO REQUIRED)
+# OpenImageIO through pkg-config: Debian's CMake config names /usr/include/opencv4, which only
+# exists with libopencv-dev installed.
+pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 find_package(Threads REQUIRED)
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 
