@@ -1,0 +1,15 @@
+add_executable(gl_tests context_test.cpp shader_test.cpp layout_test.cpp)
+target_link_libraries(gl_tests PRIVATE eyesim_gl GTest::gtest_main eyesim_warnings)
+if(EYESIM_WITH_OSMESA AND OSMESA_FOUND)
+  target_compile_definitions(gl_tests PRIVATE EYESIM_TEST_HAVE_OSMESA=1)
+endif()
+gtest_discover_tests(gl_tests PROPERTIES LABELS gl ENVIRONMENT LP_NUM_THREADS=2 DISCOVERY_TIMEOUT 60)
+
+# The GLFW window backend needs an X display: run under xvfb-run (Debian xvfb).
+find_program(XVFB_RUN xvfb-run)
+add_executable(gl_window_test window_test.cpp)
+target_link_libraries(gl_window_test PRIVATE eyesim_gl GTest::gtest_main eyesim_warnings)
+if(XVFB_RUN)
+  add_test(NAME gl_window_test COMMAND ${XVFB_RUN} -a $<TARGET_FILE:gl_window_test>)
+  set_tests_properties(gl_window_test PROPERTIES LABELS gl ENVIRONMENT LP_NUM_THREADS=2)
+endif()
