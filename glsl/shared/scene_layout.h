@@ -16,6 +16,9 @@
 #define ES_BINDING_LIGHTS 6
 #define ES_BINDING_SCENE_GLOBALS 7
 
+// Texture unit of the scene's texture array (sampler2DArray, sRGB texels).
+#define ES_TEXTURE_UNIT_SCENE 0
+
 // Traversal bounds: a fixed stack and an iteration cap, so bad data gives a miss, never a hang.
 #define ES_BVH_STACK_SIZE 64
 #define ES_BVH_MAX_ITERATIONS 1000000u

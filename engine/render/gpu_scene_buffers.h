@@ -1,0 +1,60 @@
+// A bvh::GpuScene on the GPU: one immutable shader storage buffer per attribute (SPEC §3) and the
+// scene's textures in one GL_TEXTURE_2D_ARRAY (SRGB8_ALPHA8, mipmapped, trilinear), bound at the
+// points of glsl/shared/scene_layout.h that glsl/scene_buffers.glsl declares.
+//
+// API (stable):
+//   GpuSceneBuffers buffers(scene, "scene.json");   // validates, checks GL limits, uploads
+//   buffers.bind();                                  // before a dispatch that #includes bvh_traverse.glsl
+//   buffers.nodeCount(), buffers.triangleCount(), buffers.bytes()
+// Needs a current GL context for its whole life (the GL objects are owned RAII handles).
+#pragma once
+
+#include <cstddef>
+#include <string_view>
+
+#include "bvh/gpu_scene.h"
+#include "gl/objects.h"
+
+namespace eyesim::render {
+
+class GpuSceneBuffers {
+public:
+    // Validates `scene` (bvh::validateGpuScene: every index in range) and uploads it. Throws
+    // InputError naming `sceneName`, the buffer, its size and the limit when a buffer exceeds
+    // GL_MAX_SHADER_STORAGE_BLOCK_SIZE, or the texture array exceeds GL_MAX_TEXTURE_SIZE /
+    // GL_MAX_ARRAY_TEXTURE_LAYERS. A scene without textures gets a 1×1 white layer, so the
+    // sampler is always complete.
+    explicit GpuSceneBuffers(const bvh::GpuScene& scene, std::string_view sceneName = "scene");
+
+    GpuSceneBuffers(GpuSceneBuffers&&) noexcept = default;
+    GpuSceneBuffers& operator=(GpuSceneBuffers&&) noexcept = default;
+
+    // Binds every buffer at its ES_BINDING_* point and the texture array at ES_TEXTURE_UNIT_SCENE.
+    void bind() const;
+
+    [[nodiscard]] std::size_t nodeCount() const { return nodeCount_; }
+    [[nodiscard]] std::size_t triangleCount() const { return triangleCount_; }
+    [[nodiscard]] std::size_t materialCount() const { return materialCount_; }
+    [[nodiscard]] std::size_t lightCount() const { return lightCount_; }
+    // Bytes uploaded: every buffer plus the texture array's level 0.
+    [[nodiscard]] std::size_t bytes() const { return bytes_; }
+    [[nodiscard]] GLuint textureArray() const { return textures_.id(); }
+
+private:
+    gl::Buffer nodes_;
+    gl::Buffer triVerts_;
+    gl::Buffer triNormals_;
+    gl::Buffer triUVs_;
+    gl::Buffer triInfo_;
+    gl::Buffer materials_;
+    gl::Buffer lights_;
+    gl::Buffer globals_;
+    gl::Texture textures_;
+    std::size_t nodeCount_ = 0;
+    std::size_t triangleCount_ = 0;
+    std::size_t materialCount_ = 0;
+    std::size_t lightCount_ = 0;
+    std::size_t bytes_ = 0;
+};
+
+} // namespace eyesim::render

@@ -1,0 +1,38 @@
+// Casts a buffer of rays against the scene's BVH and writes one hit record per ray
+// (engine/render/ray_caster.h). One invocation per ray; rays [es_firstRay, es_firstRay + es_rayCount)
+// of the buffer are cast by this dispatch, so long lists go in several short dispatches.
+// ES_RAYCAST_LOCAL_SIZE (a define from the caller, default 64) sets the workgroup width.
+#include "shared/ray_layout.h"
+#include "bvh_traverse.glsl"
+
+#ifndef ES_RAYCAST_LOCAL_SIZE
+#define ES_RAYCAST_LOCAL_SIZE 64
+#endif
+
+layout(local_size_x = ES_RAYCAST_LOCAL_SIZE) in;
+
+layout(std430, binding = ES_BINDING_RAYS) readonly restrict buffer EsRays {
+    Ray es_rays[];
+};
+layout(std430, binding = ES_BINDING_HITS) writeonly restrict buffer EsHits {
+    RayHit es_hits[];
+};
+
+layout(location = 0) uniform uint es_firstRay;
+layout(location = 1) uniform uint es_rayCount;
+layout(location = 2) uniform uint es_mode;
+
+void main() {
+    uint local = gl_GlobalInvocationID.x;
+    if (local >= es_rayCount) return;
+    uint index = es_firstRay + local;
+    if (index >= uint(es_rays.length()) || index >= uint(es_hits.length())) return;
+    Ray ray = es_rays[index];
+    if (es_mode == ES_RAYCAST_ANY) {
+        bool occluded = es_traceAnyRange(ray.origin, ray.direction, ray.tMin, ray.tMax);
+        es_hits[index] = RayHit(occluded ? 0.0f : ray.tMax, occluded ? 0u : ES_INVALID_INDEX, 0.0f, 0.0f);
+    } else {
+        EsHit hit = es_traceClosestRange(ray.origin, ray.direction, ray.tMin, ray.tMax);
+        es_hits[index] = RayHit(hit.t, hit.triangle, hit.u, hit.v);
+    }
+}
