@@ -25,6 +25,9 @@ endif()
 if(EYESIM_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+  # GCC 12 reports false -Wmaybe-uninitialized inside libstdc++ (std::regex, std::function) when
+  # ASan instruments it; the Release build keeps the warning as an error.
+  target_compile_options(eyesim_warnings INTERFACE -Wno-maybe-uninitialized)
 endif()
 
 find_package(PkgConfig REQUIRED)
