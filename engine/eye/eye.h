@@ -1,0 +1,78 @@
+// The eye aggregate the renderer, the app and `eyesim optics` use.
+//   EyeModel: the clinical description (what the flags and the patient file say).
+//   EyeState: the model resolved at a fixation distance: refractive error at the corneal plane,
+//             accommodation, focus matrix, spectacle lens, pupil, wavefront — everything the ray
+//             math needs (eye::packEyeBlock turns it into the GPU block).
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "eye/accommodation.h"
+#include "eye/colour_vision.h"
+#include "eye/corrections.h"
+#include "eye/power_matrix.h"
+#include "eye/prescription.h"
+#include "eye/zernike.h"
+
+namespace eyesim::eye {
+
+struct PupilSpec {
+    bool automatic = false;                  // Watson & Yellott 2012 from luminance, age, field, eyes
+    double diameterMm = 4.0;                 // fixed diameter (SPEC §4 default 4 mm)
+    std::optional<double> luminanceCdM2;     // for automatic
+    double fieldDiameterDeg = 60.0;          // adapting field (circular) for automatic
+    int eyes = 2;                            // 1 = monocular viewing, 2 = binocular
+};
+
+struct EyeModel {
+    std::string label = "OD";                // OD / OS, for reports and metadata
+    Prescription refraction;                 // the spectacle Rx the eye needs, at vertexDistanceM
+    double vertexDistanceM = 0.012;          // of `refraction` (0 for a contact-lens Rx)
+    double ageYears = 40.0;
+    HofstetterCurve amplitudeCurve = HofstetterCurve::Average;
+    std::optional<double> accommodationAmplitudeD; // override of Hofstetter
+    bool iol = false;                        // pseudophakic: AA = 0, refraction = the residual
+    PupilSpec pupil;
+    Correction correction;                   // correction.vertexDistanceM: where glasses sit
+    std::optional<ZernikeWavefront> zernike; // measured wavefront (examiner frame)
+    double stilesCrawfordRho = 0.0;          // 1/mm², 0 = off
+    bool chromaticAberration = false;        // LCA bands (Thibos 1992)
+    CvdType cvdType = CvdType::None;
+    double cvdSeverity = 1.0;
+    CvdModel cvdModel = CvdModel::Auto;
+};
+
+struct EyeState {
+    EyeModel model;
+    double fixationDistanceM = 6.0;   // from O
+    Mat2 refractiveErrorTabo{0.0};    // R at the corneal plane, TABO frame (incl. contacts, c(2,*))
+    Mat2 refractiveErrorEye{0.0};     // the same in eye space
+    double amplitudeD = 0.0;          // AA
+    double accommodationD = 0.0;      // A
+    Mat2 focusEye{0.0};               // F = A·I − R, eye space
+    Mat2 lensEye{0.0};                // spectacle lens, eye space (zero if none)
+    double lensVertexM = 0.0;         // 0 if no spectacle lens
+    double pupilDiameterMm = 4.0;
+    ZernikeWavefront higherOrder;     // j ≥ 6 only (see zernike.h)
+
+    [[nodiscard]] double sphericalEquivalentD() const { return meanPower(refractiveErrorEye); }
+};
+
+// Amplitude of accommodation: 0 for an IOL, the override if given, else Hofstetter by age.
+[[nodiscard]] double amplitudeOf(const EyeModel& m);
+
+// Pupil diameter (mm): fixed, or Watson & Yellott from the luminance (InputError if automatic and
+// no luminance is known).
+[[nodiscard]] double pupilDiameterOf(const EyeModel& m);
+
+// R at the corneal plane, TABO frame: the Rx moved from its vertex distance, minus the contact
+// lens, plus the wavefront's second-order terms.
+[[nodiscard]] Mat2 cornealRefractiveErrorTabo(const EyeModel& m);
+
+// The eye fixating a target at fixationDistanceM (> 0) from O. The eye accommodates through
+// whatever it wears: A = clamp(M_R − mean(L_e), 0, AA). Throws InputError when the render pupil is
+// larger than the measured wavefront's pupil (naming both).
+[[nodiscard]] EyeState resolveEyeState(const EyeModel& model, double fixationDistanceM);
+
+} // namespace eyesim::eye

@@ -1,0 +1,48 @@
+#include "eye/optics.h"
+
+#include <cmath>
+
+#include "eye/corrections.h"
+
+namespace eyesim::eye {
+
+Mat2 focusMatrix(double accommodationD, const Mat2& refractiveError) {
+    return accommodationD * Mat2(1.0) - refractiveError;
+}
+
+std::optional<double> metresFromDioptres(double dioptres) {
+    if (!(dioptres > 0.0) || !std::isfinite(dioptres)) return std::nullopt;
+    return 1.0 / dioptres;
+}
+
+double blurArcmin(double pupilDiameterMm, double defocusD) {
+    const double radians = pupilDiameterMm * 1e-3 * std::abs(defocusD);
+    return radians * (180.0 / M_PI) * 60.0;
+}
+
+Mat2 objectFocusAt(const EyeState& s, double accommodationD) {
+    return objectFocus(focusMatrix(accommodationD, s.refractiveErrorEye), s.lensEye, s.lensVertexM);
+}
+
+namespace {
+PointDistance pointAt(const EyeState& s, double accommodationD) {
+    const Mat2 f = objectFocusAt(s, accommodationD);
+    return {meanPower(f), principalMeridians(f)};
+}
+} // namespace
+
+PointDistance farPoint(const EyeState& s) { return pointAt(s, 0.0); }
+PointDistance nearPoint(const EyeState& s) { return pointAt(s, s.amplitudeD); }
+
+Defocus defocusAt(const EyeState& s, double distanceM) {
+    Defocus d;
+    d.matrix = -(vergenceAtEye(distanceM, s.lensEye, s.lensVertexM) + s.focusEye);
+    d.sphericalD = meanPower(d.matrix);
+    d.meridians = principalMeridians(d.matrix);
+    d.blurArcmin = blurArcmin(s.pupilDiameterMm, d.sphericalD);
+    d.blurArcminLow = blurArcmin(s.pupilDiameterMm, d.meridians.low);
+    d.blurArcminHigh = blurArcmin(s.pupilDiameterMm, d.meridians.high);
+    return d;
+}
+
+} // namespace eyesim::eye
