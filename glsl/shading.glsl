@@ -1,0 +1,272 @@
+// Whitted shading (Whitted 1980) of the scene's SSBOs, iterative (GLSL has no recursion): direct
+// light with shadow rays to point, directional and spot lights and stratified samples of
+// rectangular area lights, Blinn-Phong specular, textures, ambient light, mirror reflection and
+// dielectric reflection + refraction weighted by the exact Fresnel equations, to a depth limit.
+// Radiance is linear RGB in the scene's units. #include after bvh_traverse.glsl.
+#ifndef EYESIM_SHADING_GLSL
+#define EYESIM_SHADING_GLSL
+
+#include "bvh_traverse.glsl"
+#include "shared/eye_rays.h"
+
+// Pending rays of one pixel sample's ray tree, visited depth first: every level adds at most one
+// net entry (pop one, push reflection + refraction), so depth D needs D + 1 entries.
+#define ES_WHITTED_STACK 16
+// Branches whose weight falls below this contribute nothing visible and are not traced.
+#define ES_MIN_THROUGHPUT 1e-4f
+
+// What a ray sees where nothing is hit: the background, blended from straight down to straight up.
+vec3 es_skyRadiance(vec3 dir) {
+    float up = clamp(0.5f + 0.5f * dir.y / max(length(dir), 1e-30f), 0.0f, 1.0f);
+    return mix(es_globals.skyBottom.rgb, es_globals.skyTop.rgb, up);
+}
+
+// The shading frame at a ray hit.
+struct EsSurface {
+    vec3 position;        // world, on the triangle
+    vec3 normal;          // unit geometric normal, on the side the ray came from
+    vec3 shadingNormal;   // unit interpolated normal, same side as `normal`
+    vec2 uv;              // interpolated texture coordinates
+    uint material;        // index into es_materials (ES_INVALID_INDEX when out of range)
+    bool backFace;        // the ray met the side the vertex normals point away from
+    float textureLod;     // mip level of the ray's footprint (ray cones)
+    float offset;         // distance along `normal` that moves a new ray off the surface
+};
+
+// The surface where `dir` from `origin` hits triangle `hit`. `coneWidth` is the ray's footprint
+// width at the hit (metres); the texture LOD follows Akenine-Möller et al. 2019, "Texture Level of
+// Detail Strategies for Real-Time Ray Tracing" (ray cones): λ = Δ0 + log2(width / |n·d|),
+// Δ0 = ½·log2(texel-space area / world area of the triangle).
+EsSurface es_surfaceAt(EsHit hit, vec3 origin, vec3 dir, float coneWidth) {
+    TriVerts v = es_triVerts[hit.triangle];
+    TriNormals n = es_triNormals[hit.triangle];
+    TriUVs t = es_triUVs[hit.triangle];
+    float w0 = 1.0f - hit.u - hit.v;
+    vec3 unitDir = normalize(dir);
+
+    EsSurface s;
+    s.position = w0 * v.v0.xyz + hit.u * v.v1.xyz + hit.v * v.v2.xyz;
+    vec3 cross12 = cross(v.v1.xyz - v.v0.xyz, v.v2.xyz - v.v0.xyz);
+    vec3 ng = normalize(cross12);
+    vec3 ns = w0 * n.n0.xyz + hit.u * n.n1.xyz + hit.v * n.n2.xyz;
+    ns = (dot(ns, ns) > 1e-20f) ? normalize(ns) : ng;
+    if (dot(ng, ns) < 0.0f) ng = -ng; // the vertex normals say which side is the front
+    s.backFace = dot(ng, unitDir) > 0.0f;
+    if (s.backFace) {
+        ng = -ng;
+        ns = -ns;
+    }
+    s.normal = ng;
+    s.shadingNormal = ns;
+    s.uv = w0 * t.uv01.xy + hit.u * t.uv01.zw + hit.v * t.uv2.xy;
+    TriInfo info = es_triInfo[hit.triangle];
+    s.material = (info.material < uint(es_materials.length())) ? info.material : ES_INVALID_INDEX;
+
+    s.textureLod = 0.0f;
+    if (s.material != ES_INVALID_INDEX) {
+        Material m = es_materials[s.material];
+        vec2 texSize = vec2(textureSize(es_sceneTextures, 0).xy);
+        vec2 d1 = (t.uv01.zw - t.uv01.xy) * m.uvTransform.xy * texSize;
+        vec2 d2 = (t.uv2.xy - t.uv01.xy) * m.uvTransform.xy * texSize;
+        float texelArea = abs(d1.x * d2.y - d1.y * d2.x);
+        float worldArea = length(cross12);
+        float cosine = abs(dot(ng, unitDir));
+        if (texelArea > 0.0f && worldArea > 0.0f && cosine > 0.0f && coneWidth > 0.0f)
+            s.textureLod = max(0.0f, 0.5f * log2(texelArea / worldArea) + log2(coneWidth / cosine));
+    }
+    // Scale-relative self-intersection offset.
+    float scale = max(max(abs(s.position.x), abs(s.position.y)), max(abs(s.position.z), 1.0f));
+    s.offset = 2e-5f * scale;
+    return s;
+}
+
+// The material's albedo at the surface: diffuse colour times the (sRGB-decoded) texture.
+vec3 es_surfaceColour(Material m, EsSurface s, vec3 baseColour) {
+    if (m.textureLayer == ES_NO_TEXTURE) return baseColour;
+    vec2 uv = fract(s.uv) * m.uvTransform.xy + m.uvTransform.zw;
+    return baseColour * textureLod(es_sceneTextures, vec3(uv, float(m.textureLayer)), s.textureLod).rgb;
+}
+
+// Unpolarised Fresnel reflectance of a dielectric interface (Born & Wolf; as in pbrt-v4
+// FrDielectric). cosI = cosine of the incident angle (> 0), eta = n_transmitted / n_incident.
+float es_fresnelDielectric(float cosI, float eta) {
+    float sin2T = (1.0f - cosI * cosI) / (eta * eta);
+    if (sin2T >= 1.0f) return 1.0f; // total internal reflection
+    float cosT = sqrt(1.0f - sin2T);
+    float rParallel = (eta * cosI - cosT) / (eta * cosI + cosT);
+    float rPerpendicular = (cosI - eta * cosT) / (cosI + eta * cosT);
+    return 0.5f * (rParallel * rParallel + rPerpendicular * rPerpendicular);
+}
+
+// Diffuse + normalised Blinn-Phong BRDF times cos θ_i (Akenine-Möller, Haines & Hoffman,
+// Real-Time Rendering 4th ed. §9.8: specular ∝ (s + 8)/(8π)·(n·h)^s). Returns 0 below the horizon.
+vec3 es_brdfCos(Material m, vec3 albedo, EsSurface s, vec3 toEye, vec3 toLight) {
+    float cosI = dot(s.shadingNormal, toLight);
+    if (cosI <= 0.0f || dot(s.normal, toLight) <= 0.0f) return vec3(0.0f);
+    vec3 result = albedo * (cosI / ES_PI);
+    if (m.shininess > 0.0f && (m.specular.r > 0.0f || m.specular.g > 0.0f || m.specular.b > 0.0f)) {
+        vec3 h = normalize(toEye + toLight);
+        float nh = max(dot(s.shadingNormal, h), 0.0f);
+        result += m.specular * ((m.shininess + 8.0f) / (8.0f * ES_PI)) * pow(nh, m.shininess) * cosI;
+    }
+    return result;
+}
+
+// Whether the segment from the surface towards `toLight` is blocked before `distanceToLight`.
+bool es_shadowed(EsSurface s, vec3 toLight, float distanceToLight) {
+    vec3 origin = s.position + s.normal * s.offset;
+    return es_traceAnyRange(origin, toLight, 0.0f, distanceToLight - 2.0f * s.offset);
+}
+
+// Reflected radiance from every light, with shadow rays. `key` decorrelates the area-light samples
+// of different pixels, samples, frames and bounces (deterministic for a given key).
+vec3 es_directLight(Material m, vec3 albedo, EsSurface s, vec3 toEye, uint key) {
+    vec3 result = vec3(0.0f);
+    uint lightCount = min(es_globals.counts.w, uint(es_lights.length()));
+    for (uint i = 0u; i < lightCount; ++i) {
+        Light light = es_lights[i];
+        if (light.type == ES_LIGHT_DIRECTIONAL) {
+            // intensity = irradiance on a surface facing the light.
+            vec3 toLight = -normalize(light.direction);
+            vec3 f = es_brdfCos(m, albedo, s, toEye, toLight);
+            if (f != vec3(0.0f) && !es_shadowed(s, toLight, 3.0e38f)) result += f * light.intensity;
+        } else if (light.type == ES_LIGHT_POINT || light.type == ES_LIGHT_SPOT) {
+            // intensity = radiant intensity; irradiance = I·cos θ / r² (cos θ inside es_brdfCos).
+            vec3 toLightVec = light.position - s.position;
+            float dist = length(toLightVec);
+            if (dist <= 0.0f) continue;
+            vec3 toLight = toLightVec / dist;
+            float cone = 1.0f;
+            if (light.type == ES_LIGHT_SPOT) {
+                float cosAxis = dot(-toLight, normalize(light.direction));
+                cone = (light.cosInner > light.cosOuter) ? smoothstep(light.cosOuter, light.cosInner, cosAxis)
+                                                          : step(light.cosOuter, cosAxis);
+            }
+            if (cone <= 0.0f) continue;
+            vec3 f = es_brdfCos(m, albedo, s, toEye, toLight);
+            if (f != vec3(0.0f) && !es_shadowed(s, toLight, dist))
+                result += f * light.intensity * (cone / (dist * dist));
+        } else if (light.type == ES_LIGHT_RECT) {
+            // intensity = emitted radiance L_e, one-sided towards `direction`. Irradiance by
+            // stratified area sampling: E ≈ Σ L_e·cos θ·cos θ_l·A / (r²·N) (pbrt-v4 §12.5 with
+            // the area-measure pdf 1/A), jittered per stratum from `key`.
+            uint count = clamp(light.samples, 1u, 256u);
+            uint cols = uint(ceil(sqrt(float(count))));
+            uint rows = (count + cols - 1u) / cols;
+            vec3 lightNormal = normalize(light.direction);
+            float area = length(cross(light.edgeU, light.edgeV));
+            vec3 sum = vec3(0.0f);
+            for (uint k = 0u; k < count; ++k) {
+                uint h = es_hash2(key, i * 977u + k);
+                vec2 jitter = vec2(es_unitFloat(h), es_unitFloat(es_hash(h)));
+                vec2 ab = (vec2(float(k % cols), float(k / cols)) + jitter) / vec2(float(cols), float(rows));
+                vec3 q = light.position + ab.x * light.edgeU + ab.y * light.edgeV;
+                vec3 toLightVec = q - s.position;
+                float dist2 = dot(toLightVec, toLightVec);
+                if (dist2 <= 0.0f) continue;
+                float dist = sqrt(dist2);
+                vec3 toLight = toLightVec / dist;
+                float cosLight = dot(lightNormal, -toLight);
+                if (cosLight <= 0.0f) continue;
+                vec3 f = es_brdfCos(m, albedo, s, toEye, toLight);
+                if (f != vec3(0.0f) && !es_shadowed(s, toLight, dist)) sum += f * (cosLight / dist2);
+            }
+            result += sum * light.intensity * (area / float(count));
+        }
+    }
+    return result;
+}
+
+// One entry of the ray tree still to trace.
+struct EsPendingRay {
+    vec3 origin;
+    vec3 dir;        // unit
+    vec3 throughput; // product of the reflectances/transmittances along the way
+    float pathLength;
+    uint depth;      // 0 = primary
+};
+
+// The radiance arriving along (origin, dir): Whitted's ray tree to `maxDepth` bounces.
+// `primary` is the primary ray's hit when the caller already has it (the G-buffer), else a hit
+// with hit == false and triangle == ES_INVALID_INDEX to trace; `havePrimary` says which.
+// `coneSpread` is the pixel's footprint angle (radians) for texture LOD.
+vec3 es_whittedRadiance(vec3 origin, vec3 dir, bool havePrimary, EsHit primary, uint maxDepth,
+                        float coneSpread, uint key) {
+    EsPendingRay stack[ES_WHITTED_STACK];
+    int stackSize = 1;
+    stack[0] = EsPendingRay(origin, normalize(dir), vec3(1.0f), 0.0f, 0u);
+    vec3 radiance = vec3(0.0f);
+    bool first = true;
+
+    while (stackSize > 0) {
+        stackSize -= 1;
+        EsPendingRay ray = stack[stackSize];
+        EsHit hit = (first && havePrimary) ? primary : es_traceClosest(ray.origin, ray.dir, 3.0e38f);
+        first = false;
+        if (!hit.hit || hit.triangle >= uint(es_triVerts.length())) {
+            radiance += ray.throughput * es_skyRadiance(ray.dir);
+            continue;
+        }
+        float pathLength = ray.pathLength + hit.t;
+        EsSurface s = es_surfaceAt(hit, ray.origin, ray.dir, coneSpread * pathLength);
+        if (s.material == ES_INVALID_INDEX) continue;
+        Material m = es_materials[s.material];
+        bool twoSided = (m.flags & ES_MATERIAL_TWO_SIDED) != 0u;
+        bool dielectric = (m.flags & ES_MATERIAL_DIELECTRIC) != 0u;
+        // The back of a one-sided surface is black (glass has two sides by nature).
+        if (s.backFace && !twoSided && !dielectric) continue;
+
+        if ((m.flags & ES_MATERIAL_UNLIT) != 0u) {
+            radiance += ray.throughput * es_surfaceColour(m, s, m.emission);
+            continue;
+        }
+        radiance += ray.throughput * m.emission;
+        bool canBounce = ray.depth < maxDepth;
+        uint childDepth = ray.depth + 1u;
+
+        if ((m.flags & ES_MATERIAL_MIRROR) != 0u) {
+            vec3 throughput = ray.throughput * m.reflectance;
+            if (canBounce && max(throughput.r, max(throughput.g, throughput.b)) > ES_MIN_THROUGHPUT &&
+                stackSize < ES_WHITTED_STACK) {
+                stack[stackSize] = EsPendingRay(s.position + s.normal * s.offset, reflect(ray.dir, s.shadingNormal),
+                                                throughput, pathLength, childDepth);
+                stackSize += 1;
+            }
+            continue;
+        }
+
+        if (dielectric) {
+            // Entering from the front: n_t / n_i = ior; leaving: 1 / ior.
+            float eta = s.backFace ? 1.0f / m.ior : m.ior;
+            float cosI = clamp(-dot(ray.dir, s.shadingNormal), 0.0f, 1.0f);
+            float fresnel = es_fresnelDielectric(cosI, eta);
+            vec3 reflected = ray.throughput * (fresnel * m.reflectance);
+            vec3 transmitted = ray.throughput * (1.0f - fresnel);
+            if (canBounce && max(transmitted.r, max(transmitted.g, transmitted.b)) > ES_MIN_THROUGHPUT &&
+                stackSize < ES_WHITTED_STACK) {
+                vec3 refracted = refract(ray.dir, s.shadingNormal, 1.0f / eta);
+                if (dot(refracted, refracted) > 0.0f) {
+                    stack[stackSize] = EsPendingRay(s.position - s.normal * s.offset, normalize(refracted),
+                                                    transmitted, pathLength, childDepth);
+                    stackSize += 1;
+                }
+            }
+            if (canBounce && max(reflected.r, max(reflected.g, reflected.b)) > ES_MIN_THROUGHPUT &&
+                stackSize < ES_WHITTED_STACK) {
+                stack[stackSize] = EsPendingRay(s.position + s.normal * s.offset, reflect(ray.dir, s.shadingNormal),
+                                                reflected, pathLength, childDepth);
+                stackSize += 1;
+            }
+            continue;
+        }
+
+        // Diffuse + Blinn-Phong: ambient plus every light's direct contribution.
+        vec3 albedo = es_surfaceColour(m, s, m.diffuse);
+        vec3 toEye = -ray.dir;
+        vec3 local = albedo * es_globals.ambient.rgb + es_directLight(m, albedo, s, toEye, es_hash2(key, ray.depth));
+        radiance += ray.throughput * local;
+    }
+    return radiance;
+}
+
+#endif

@@ -1,0 +1,100 @@
+// Trace pass (SPEC §3 step 2): for every pixel of one tile and a range of pupil samples, the rays
+// of the eye model (shared/eye_rays.h: t_s = t − F·s − ∇W(s), then the spectacle lens), taken to
+// world space by the eye's pose, Whitted-shaded (shading.glsl), and added to the RGBA32F
+// accumulation image as (Σ w·L, Σ w), w = the Stiles–Crawford weight. Each LCA band traces its
+// own ray with its own focus and adds its radiance times the band's RGB weight.
+//
+// The centre ray of the paper's pattern (s = 0, sample 0) is the chief ray when no spectacle lens
+// is worn and ∇W(0) = 0; its primary hit is then the G-buffer's triangle. Every other ray's
+// primary hit comes from BVH traversal.
+//
+// Pinhole mode (uMode = ES_TRACE_PINHOLE) traces only the chief ray through O per pixel: the sharp
+// reference view (no defocus), used for side-by-side comparison and the automatic pupil.
+#include "shading.glsl"
+
+#define ES_TRACE_LENS 0u
+#define ES_TRACE_PINHOLE 1u
+
+layout(local_size_x = 8, local_size_y = 8, local_size_z = 1) in;
+
+layout(std430, binding = ES_BINDING_EYE) readonly restrict buffer EsEye {
+    EyeBlock es_eye;
+};
+
+layout(binding = 0, rgba32f) uniform restrict image2D uAccumulation;   // (Σ w·L, Σ w)
+layout(binding = 1, rg32ui) uniform readonly restrict uimage2D uGBufferIds; // (triangle + 1, material)
+
+layout(location = 0) uniform ivec2 uTileOrigin;  // first pixel of this dispatch
+layout(location = 1) uniform ivec2 uImageSize;   // retina grid, pixels
+layout(location = 2) uniform uvec2 uSampleRange; // pupil samples [x, y) of this frame
+layout(location = 3) uniform uint uMaxDepth;     // Whitted bounces after the primary hit
+layout(location = 4) uniform uint uMode;         // ES_TRACE_*
+layout(location = 5) uniform mat4 uEyeToWorld;   // the eye's pose (rotation + translation)
+
+// The primary hit of the chief ray from the G-buffer: the rasterised triangle, intersected exactly
+// (so t, u, v are the traversal's). `found` is false when the rasteriser saw nothing (sky), or
+// when the exact test misses by rounding on an edge: the caller then traverses.
+EsHit es_gbufferHit(ivec2 pixel, vec3 origin, vec3 dir, out bool valid) {
+    uint id = imageLoad(uGBufferIds, pixel).x;
+    valid = true;
+    if (id == 0u) return EsHit(3.0e38f, ES_INVALID_INDEX, 0.0f, 0.0f, false);
+    uint triangle = id - 1u;
+    if (triangle >= uint(es_triVerts.length())) {
+        valid = false;
+        return EsHit(3.0e38f, ES_INVALID_INDEX, 0.0f, 0.0f, false);
+    }
+    TriVerts v = es_triVerts[triangle];
+    vec3 tuv = es_intersectTriangle(es_makeRay(origin, dir), v.v0.xyz, v.v1.xyz, v.v2.xyz);
+    valid = tuv.x > 0.0f && tuv.x < 3.0e38f;
+    return EsHit(tuv.x, triangle, tuv.y, tuv.z, valid);
+}
+
+// Radiance along an eye-space ray.
+vec3 es_traceEyeRay(EyeRay ray, ivec2 pixel, bool fromGBuffer, float coneSpread, uint key) {
+    vec3 origin = (uEyeToWorld * vec4(ray.origin, 1.0f)).xyz;
+    vec3 dir = normalize(mat3(uEyeToWorld) * ray.direction);
+    bool havePrimary = false;
+    EsHit primary = EsHit(3.0e38f, ES_INVALID_INDEX, 0.0f, 0.0f, false);
+    if (fromGBuffer) primary = es_gbufferHit(pixel, origin, dir, havePrimary);
+    return es_whittedRadiance(origin, dir, havePrimary, primary, uMaxDepth, coneSpread, key);
+}
+
+void main() {
+    ivec2 pixel = uTileOrigin + ivec2(gl_GlobalInvocationID.xy);
+    if (pixel.x >= uImageSize.x || pixel.y >= uImageSize.y) return;
+
+    EyeBlock eye = es_eye;
+    vec2 chief = es_chiefSlope(eye.retina, vec2(pixel) + vec2(0.5f));
+    // Angular size of the pixel along its chief ray: d(atan t) = dt / (1 + t²).
+    float coneSpread = abs(eye.retina.x) / (1.0f + dot(chief, chief));
+    uint pixelKey = es_hash2(uint(pixel.x) + uint(pixel.y) * uint(uImageSize.x), es_hash2(eye.frame.x, eye.frame.y));
+
+    vec4 sum = vec4(0.0f);
+    if (uMode == ES_TRACE_PINHOLE) {
+        EyeRay ray = EyeRay(vec3(0.0f), normalize(vec3(chief, -1.0f)), 1.0f);
+        sum = vec4(es_traceEyeRay(ray, pixel, true, coneSpread, pixelKey), 1.0f);
+    } else {
+        mat2 lens = es_mat2(eye.lens);
+        bool noLens = eye.lens == vec4(0.0f);
+        uint bands = min(eye.frame.w, uint(ES_MAX_LCA_BANDS));
+        for (uint k = uSampleRange.x; k < uSampleRange.y; ++k) {
+            vec2 s = es_pupilSample(eye.sampling, eye.frame, k) * eye.pupil.x;
+            float weight = es_stilesCrawford(s * 1000.0f, eye.pupil.z);
+            vec2 gradW = es_wavefrontSlope(eye, s);
+            bool chiefRay = eye.sampling.x == ES_SAMPLER_PAPER && k == 0u && noLens && gradW == vec2(0.0f);
+            uint key = es_hash2(pixelKey, k);
+            vec3 radiance = vec3(0.0f);
+            if (bands == 0u) {
+                EyeRay ray = es_eyeRay(chief, s, es_mat2(eye.focus), gradW, lens, eye.pupil.y);
+                radiance = es_traceEyeRay(ray, pixel, chiefRay, coneSpread, key);
+            } else {
+                for (uint b = 0u; b < bands; ++b) {
+                    EyeRay ray = es_eyeRay(chief, s, es_bandFocus(eye, b), gradW, lens, eye.pupil.y);
+                    radiance += eye.lcaBands[b].yzw * es_traceEyeRay(ray, pixel, chiefRay, coneSpread, key);
+                }
+            }
+            sum += vec4(weight * radiance, weight);
+        }
+    }
+    imageStore(uAccumulation, pixel, imageLoad(uAccumulation, pixel) + sum);
+}
