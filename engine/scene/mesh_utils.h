@@ -16,7 +16,8 @@ namespace eyesim::scene {
 // Limits on untrusted input (checked before allocating where the count is known up front).
 inline constexpr double kMaxCoordinateM = 1e6;                     // |x|, |y|, |z| of any vertex
 inline constexpr std::size_t kMaxTrianglesTotal = 50'000'000;      // whole scene
-inline constexpr std::size_t kMaxVerticesPerMesh = std::size_t{1} << 31;
+inline constexpr std::size_t kMaxVerticesTotal = 100'000'000;     // whole scene
+inline constexpr std::size_t kMaxMeshes = 1'000'000;
 inline constexpr std::size_t kMaxTextures = 4096;
 inline constexpr std::size_t kMaxMaterials = 65536;
 inline constexpr std::size_t kMaxLights = 4096;
@@ -33,6 +34,7 @@ struct Bounds {
 [[nodiscard]] Bounds meshBounds(const Mesh& mesh);
 [[nodiscard]] Bounds sceneBounds(const Scene& scene);
 [[nodiscard]] std::size_t triangleCount(const Scene& scene);
+[[nodiscard]] std::size_t vertexCount(const Scene& scene);
 
 // Area-weighted vertex normals from the triangles (replaces `mesh.normals`). A vertex whose
 // triangles are all degenerate gets the normal of the first non-degenerate face, or +Z.
