@@ -14,3 +14,10 @@ if(GLSLANG_VALIDATOR)
   add_test(NAME colour.glsl_compiles
            COMMAND ${GLSLANG_VALIDATOR} -l -I${PROJECT_SOURCE_DIR}/glsl ${CMAKE_CURRENT_SOURCE_DIR}/colour_pass_check.frag)
 endif()
+
+# builtin:color-plates, checked with the colour-vision transforms above.
+if(TARGET eyesim_scene)
+  add_executable(eyesim_color_plates_tests color_plates_test.cpp)
+  target_link_libraries(eyesim_color_plates_tests PRIVATE eyesim_scene eyesim_eye GTest::gtest_main eyesim_warnings)
+  gtest_discover_tests(eyesim_color_plates_tests)
+endif()
