@@ -21,3 +21,10 @@ if(TARGET eyesim_scene)
   target_link_libraries(eyesim_color_plates_tests PRIVATE eyesim_scene eyesim_eye GTest::gtest_main eyesim_warnings)
   gtest_discover_tests(eyesim_color_plates_tests)
 endif()
+
+# The shared colour functions on the GPU (llvmpipe).
+if(TARGET eyesim_gl)
+  add_executable(eyesim_colour_gl_tests colour_gl_test.cpp)
+  target_link_libraries(eyesim_colour_gl_tests PRIVATE eyesim_gl eyesim_eye GTest::gtest_main eyesim_warnings)
+  gtest_discover_tests(eyesim_colour_gl_tests PROPERTIES LABELS gl ENVIRONMENT LP_NUM_THREADS=2 DISCOVERY_TIMEOUT 60)
+endif()
