@@ -1,0 +1,177 @@
+// Binned SAH builder (Wald 2007, "On fast construction of SAH-based bounding volume
+// hierarchies"): at each node the triangle centroids are binned along each axis and the split
+// plane with the lowest surface-area-heuristic cost (MacDonald & Booth 1990)
+//   C = Ct + Ci · (A_L·N_L + A_R·N_R) / A
+// is compared with the cost of a leaf, Ci · N. Leaves never exceed maxLeafTriangles; where the
+// SAH split would make the tree deeper than maxDepth allows, the node falls back to an object
+// median split, which bounds the remaining depth by log2(N / maxLeafTriangles).
+#include <algorithm>
+#include <numeric>
+#include <vector>
+
+#include "bvh/builder.h"
+
+namespace eyesim::bvh {
+namespace {
+
+// Interior levels an object-median subtree over n triangles needs.
+int medianLevels(std::size_t n, std::size_t maxLeaf) {
+    int levels = 0;
+    while (n > maxLeaf) {
+        n = (n + 1) / 2;
+        ++levels;
+    }
+    return levels;
+}
+
+struct Bin {
+    Aabb box;
+    std::uint32_t count = 0;
+};
+
+struct Task {
+    std::uint32_t node;
+    std::uint32_t begin;
+    std::uint32_t end;
+    int depth; // depth of `node` in the flat tree (the root is 1)
+};
+
+struct Split {
+    int axis = -1;
+    int bin = 0;  // triangles in bins [0, bin) go left
+    float cost = 0.0f;
+};
+
+int binOf(float c, float lo, float scale, int bins) {
+    const int b = static_cast<int>((c - lo) * scale);
+    return std::clamp(b, 0, bins - 1);
+}
+
+} // namespace
+
+BinaryTree buildBinnedSah(std::span<const Aabb> boxes, const BuilderSettings& settings) {
+    BinaryTree tree;
+    const std::size_t n = boxes.size();
+    if (n == 0) return tree;
+    const int bins = settings.sahBins;
+    const auto maxLeaf = static_cast<std::size_t>(settings.maxLeafTriangles);
+    const float ct = settings.traversalCost;
+    const float ci = settings.intersectionCost;
+
+    std::vector<glm::vec3> centroids(n);
+    Aabb rootBox;
+    for (std::size_t i = 0; i < n; ++i) {
+        centroids[i] = boxes[i].centroid();
+        rootBox.grow(boxes[i]);
+    }
+    std::vector<std::uint32_t>& order = tree.primitiveOrder;
+    order.resize(n);
+    std::iota(order.begin(), order.end(), 0u);
+
+    tree.nodes.reserve(2 * n / std::max<std::size_t>(1, maxLeaf / 2) + 1);
+    tree.nodes.push_back(BinaryNode{rootBox, 0, 0, 0, 0});
+
+    std::vector<Bin> binData(static_cast<std::size_t>(bins));
+    std::vector<float> rightArea(static_cast<std::size_t>(bins));
+    std::vector<std::uint32_t> rightCount(static_cast<std::size_t>(bins));
+    std::vector<Task> tasks{{0u, 0u, static_cast<std::uint32_t>(n), 1}};
+
+    while (!tasks.empty()) {
+        const Task task = tasks.back();
+        tasks.pop_back();
+        const std::uint32_t count = task.end - task.begin;
+        const Aabb nodeBox = tree.nodes[task.node].box;
+
+        Aabb centroidBox;
+        for (std::uint32_t i = task.begin; i < task.end; ++i) centroidBox.grow(centroids[order[i]]);
+
+        // Find the SAH-best bin boundary over the three axes.
+        Split best;
+        const float nodeArea = nodeBox.area();
+        const float invArea = nodeArea > 0.0f ? 1.0f / nodeArea : 0.0f;
+        if (count > 1) {
+            for (int axis = 0; axis < 3; ++axis) {
+                const float lo = centroidBox.min[axis];
+                const float extent = centroidBox.max[axis] - lo;
+                if (!(extent > 0.0f)) continue;
+                const float scale = static_cast<float>(bins) / extent;
+                std::fill(binData.begin(), binData.end(), Bin{});
+                for (std::uint32_t i = task.begin; i < task.end; ++i) {
+                    const std::uint32_t p = order[i];
+                    Bin& b = binData[static_cast<std::size_t>(binOf(centroids[p][axis], lo, scale, bins))];
+                    b.box.grow(boxes[p]);
+                    ++b.count;
+                }
+                // Right-to-left sweep: area and count of bins [k, bins).
+                Aabb acc;
+                std::uint32_t accCount = 0;
+                for (int k = bins - 1; k >= 1; --k) {
+                    acc.grow(binData[static_cast<std::size_t>(k)].box);
+                    accCount += binData[static_cast<std::size_t>(k)].count;
+                    rightArea[static_cast<std::size_t>(k)] = acc.area();
+                    rightCount[static_cast<std::size_t>(k)] = accCount;
+                }
+                // Left-to-right sweep: evaluate the boundary before bin k.
+                Aabb left;
+                std::uint32_t leftCount = 0;
+                for (int k = 1; k < bins; ++k) {
+                    left.grow(binData[static_cast<std::size_t>(k - 1)].box);
+                    leftCount += binData[static_cast<std::size_t>(k - 1)].count;
+                    const std::uint32_t rc = rightCount[static_cast<std::size_t>(k)];
+                    if (leftCount == 0 || rc == 0) continue;
+                    const float cost = ct + ci * (left.area() * static_cast<float>(leftCount) +
+                                                  rightArea[static_cast<std::size_t>(k)] * static_cast<float>(rc)) *
+                                                invArea;
+                    if (best.axis < 0 || cost < best.cost) best = {axis, k, cost};
+                }
+            }
+        }
+
+        const float leafCost = ci * static_cast<float>(count);
+        const bool fitsLeaf = count <= maxLeaf;
+        if (count == 1 || (fitsLeaf && (best.axis < 0 || leafCost <= best.cost))) {
+            BinaryNode& leaf = tree.nodes[task.node];
+            leaf.first = task.begin;
+            leaf.count = count;
+            continue;
+        }
+
+        // Partition by the SAH split; fall back to the object median where there is no usable
+        // SAH split (all centroids equal) or where it would exceed the depth limit.
+        std::uint32_t mid = task.begin;
+        if (best.axis >= 0) {
+            const int axis = best.axis;
+            const float lo = centroidBox.min[axis];
+            const float scale = static_cast<float>(bins) / (centroidBox.max[axis] - lo);
+            auto* first = order.data() + task.begin;
+            auto* split = std::partition(first, order.data() + task.end, [&](std::uint32_t p) {
+                return binOf(centroids[p][axis], lo, scale, bins) < best.bin;
+            });
+            mid = task.begin + static_cast<std::uint32_t>(split - first);
+            const std::size_t larger = std::max(mid - task.begin, task.end - mid);
+            if (task.depth + medianLevels(larger, maxLeaf) > settings.maxDepth) mid = task.begin;
+        }
+        if (mid == task.begin || mid == task.end) {
+            const glm::vec3 e = centroidBox.extent();
+            const int axis = (e.x >= e.y && e.x >= e.z) ? 0 : (e.y >= e.z ? 1 : 2);
+            mid = task.begin + count / 2;
+            std::nth_element(order.begin() + task.begin, order.begin() + mid, order.begin() + task.end,
+                             [&](std::uint32_t a, std::uint32_t b) { return centroids[a][axis] < centroids[b][axis]; });
+        }
+
+        Aabb leftBox;
+        Aabb rightBox;
+        for (std::uint32_t i = task.begin; i < mid; ++i) leftBox.grow(boxes[order[i]]);
+        for (std::uint32_t i = mid; i < task.end; ++i) rightBox.grow(boxes[order[i]]);
+        const auto leftIndex = static_cast<std::uint32_t>(tree.nodes.size());
+        tree.nodes.push_back(BinaryNode{leftBox, 0, 0, 0, 0});
+        tree.nodes.push_back(BinaryNode{rightBox, 0, 0, 0, 0});
+        tree.nodes[task.node].left = leftIndex;
+        tree.nodes[task.node].right = leftIndex + 1;
+        tasks.push_back({leftIndex + 1, mid, task.end, task.depth + 1});
+        tasks.push_back({leftIndex, task.begin, mid, task.depth + 1});
+    }
+    return tree;
+}
+
+} // namespace eyesim::bvh

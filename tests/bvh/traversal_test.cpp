@@ -1,0 +1,144 @@
+// The CPU traversal of the flat arrays against brute force over every triangle, for every builder.
+#include <gtest/gtest.h>
+
+#include "bvh/build.h"
+#include "bvh/hit_agreement.h"
+#include "bvh/traverse.h"
+#include "test_scenes.h"
+
+namespace eyesim::bvh {
+namespace {
+
+class TraversalTest : public ::testing::TestWithParam<BvhBuilder> {
+protected:
+    static GpuScene makeScene(BvhBuilder builder) {
+        BuildOptions options;
+        options.builder = builder;
+        std::vector<scene::Mesh> meshes;
+        meshes.push_back(test::triangleSoup(4000, 0.06f, 7));
+        meshes.push_back(test::icosphere(0.4f, 3, glm::vec3(0.3f, -0.2f, 0.1f)));
+        meshes[1].material = 0;
+        return buildGpuScene(test::sceneWithMeshes(std::move(meshes)), options);
+    }
+};
+
+TEST_P(TraversalTest, ClosestHitEqualsBruteForceOnTenThousandRays) {
+    const GpuScene scene = makeScene(GetParam());
+    const std::vector<Ray> rays = test::randomRays(10000, 11);
+    std::size_t hits = 0, sameTriangle = 0;
+    for (std::size_t i = 0; i < rays.size(); ++i) {
+        const Hit bvh = intersectClosest(scene, rays[i]);
+        const Hit brute = intersectBruteForce(scene, rays[i]);
+        ASSERT_EQ(bvh.hit, brute.hit) << "ray " << i;
+        ASSERT_TRUE(hitsAgree(scene, bvh, brute)) << "ray " << i << ": t " << bvh.t << " vs " << brute.t
+                                                  << ", triangle " << bvh.triangle << " vs " << brute.triangle;
+        if (bvh.hit) {
+            ++hits;
+            sameTriangle += bvh.triangle == brute.triangle;
+            // The reported t and barycentrics describe the same point on the triangle.
+            const gpu::TriVerts& tri = scene.triVerts[bvh.triangle];
+            const glm::vec3 onTriangle = (1.0f - bvh.u - bvh.v) * glm::vec3(tri.v0) + bvh.u * glm::vec3(tri.v1) +
+                                         bvh.v * glm::vec3(tri.v2);
+            const glm::vec3 onRay = rays[i].origin + bvh.t * rays[i].direction;
+            ASSERT_LT(glm::length(onTriangle - onRay), 1e-5f) << "ray " << i;
+        }
+    }
+    // The ray set must exercise the tree: most aimed rays hit.
+    EXPECT_GT(hits, rays.size() / 3);
+    EXPECT_EQ(sameTriangle, hits); // ties at exactly equal t are the only allowed difference; none here
+}
+
+TEST_P(TraversalTest, RayIntervalIsRespected) {
+    const GpuScene scene = makeScene(GetParam());
+    std::vector<Ray> rays = test::randomRays(2000, 12);
+    for (std::size_t i = 0; i < rays.size(); ++i) {
+        rays[i].tMin = 0.2f;
+        rays[i].tMax = 1.1f;
+        const Hit bvh = intersectClosest(scene, rays[i]);
+        const Hit brute = intersectBruteForce(scene, rays[i]);
+        ASSERT_EQ(bvh.hit, brute.hit) << "ray " << i;
+        if (bvh.hit) {
+            EXPECT_EQ(bvh.triangle, brute.triangle);
+            EXPECT_GT(bvh.t, 0.2f);
+            EXPECT_LT(bvh.t, 1.1f);
+        }
+    }
+}
+
+TEST_P(TraversalTest, AnyHitAgreesWithClosestHit) {
+    const GpuScene scene = makeScene(GetParam());
+    const std::vector<Ray> rays = test::randomRays(10000, 13);
+    std::size_t hits = 0;
+    for (std::size_t i = 0; i < rays.size(); ++i) {
+        const Hit closest = intersectClosest(scene, rays[i]);
+        ASSERT_EQ(intersectAny(scene, rays[i]), closest.hit) << "ray " << i;
+        if (!closest.hit) continue;
+        ++hits;
+        // A shadow segment ending just before the closest hit is unoccluded; just after, occluded.
+        Ray shortRay = rays[i];
+        shortRay.tMax = closest.t * (1.0f - 1e-4f);
+        EXPECT_FALSE(intersectAny(scene, shortRay)) << "ray " << i;
+        Ray longRay = rays[i];
+        longRay.tMax = closest.t * (1.0f + 1e-4f);
+        EXPECT_TRUE(intersectAny(scene, longRay)) << "ray " << i;
+    }
+    EXPECT_GT(hits, rays.size() / 3);
+}
+
+INSTANTIATE_TEST_SUITE_P(AllBuilders, TraversalTest,
+                         ::testing::Values(BvhBuilder::BinnedSah, BvhBuilder::EmbreeHigh, BvhBuilder::EmbreeMedium,
+                                           BvhBuilder::MedianSplit),
+                         [](const ::testing::TestParamInfo<BvhBuilder>& param) {
+                             std::string name(builderName(param.param));
+                             std::erase(name, '-');
+                             return name;
+                         });
+
+TEST(Traversal, EmptySceneMisses) {
+    const GpuScene scene = buildGpuScene(test::sceneWithMeshes({}));
+    ASSERT_EQ(scene.nodes.size(), 1u);
+    const Hit h = intersectClosest(scene, Ray{glm::vec3(0.0f), glm::vec3(0, 0, -1), 0.0f, 10.0f});
+    EXPECT_FALSE(h.hit);
+    EXPECT_EQ(h.triangle, ES_INVALID_INDEX);
+    EXPECT_FALSE(intersectAny(scene, Ray{}));
+}
+
+TEST(Traversal, SingleTriangleHitDistanceAndBarycentrics) {
+    scene::Mesh m;
+    m.positions = {{0, 0, -2}, {1, 0, -2}, {0, 1, -2}};
+    m.indices = {0, 1, 2};
+    const GpuScene scene = buildGpuScene(test::sceneWithMeshes({m}));
+    // Aimed at (0.25, 0.5, −2): u (weight of v1) = 0.25, v (weight of v2) = 0.5, t = 2 for a unit ray.
+    const Ray ray{glm::vec3(0.25f, 0.5f, 0.0f), glm::vec3(0, 0, -1), 0.0f, 100.0f};
+    const Hit h = intersectClosest(scene, ray);
+    ASSERT_TRUE(h.hit);
+    EXPECT_FLOAT_EQ(h.t, 2.0f);
+    EXPECT_FLOAT_EQ(h.u, 0.25f);
+    EXPECT_FLOAT_EQ(h.v, 0.5f);
+    // Back face too (two-sided), and a ray stopping before the plane misses.
+    EXPECT_TRUE(intersectClosest(scene, Ray{glm::vec3(0.25f, 0.5f, -4.0f), glm::vec3(0, 0, 1), 0.0f, 100.0f}).hit);
+    EXPECT_FALSE(intersectClosest(scene, Ray{glm::vec3(0.25f, 0.5f, 0.0f), glm::vec3(0, 0, -1), 0.0f, 1.9f}).hit);
+    // A ray with zero direction is refused, not divided by.
+    EXPECT_FALSE(intersectClosest(scene, Ray{glm::vec3(0.25f, 0.5f, 0.0f), glm::vec3(0.0f), 0.0f, 100.0f}).hit);
+}
+
+TEST(Traversal, CorruptTreeTerminatesWithoutReadingOutOfBounds) {
+    GpuScene scene = buildGpuScene(test::sceneWithMeshes({test::triangleSoup(200, 0.1f, 3)}));
+    ASSERT_GT(scene.nodes.size(), 2u);
+    // A self-loop on the root and a child index far past the array: traversal must still end.
+    scene.nodes[0].left = 0;
+    scene.nodes[0].leftCount = 0;
+    scene.nodes[0].leftMin = glm::vec3(-10.0f);
+    scene.nodes[0].leftMax = glm::vec3(10.0f);
+    scene.nodes[0].right = 123456789u;
+    scene.nodes[0].rightCount = 0;
+    const Hit h = intersectClosest(scene, Ray{glm::vec3(0, 0, 5), glm::vec3(0, 0, -1), 0.0f, 100.0f});
+    EXPECT_FALSE(h.hit);
+    // A leaf range past the end is skipped.
+    scene.nodes[0].left = static_cast<std::uint32_t>(scene.triVerts.size()) - 1;
+    scene.nodes[0].leftCount = 50;
+    EXPECT_FALSE(intersectAny(scene, Ray{glm::vec3(0, 0, 5), glm::vec3(0, 0, -1), 0.0f, 100.0f}));
+}
+
+} // namespace
+} // namespace eyesim::bvh
