@@ -20,11 +20,13 @@ namespace eyesim::render {
 class GpuSceneBuffers {
 public:
     // Validates `scene` (bvh::validateGpuScene: every index in range) and uploads it. Throws
-    // InputError naming `sceneName`, the buffer, its size and the limit when a buffer exceeds
-    // GL_MAX_SHADER_STORAGE_BLOCK_SIZE, or the texture array exceeds GL_MAX_TEXTURE_SIZE /
+    // InputError starting with `sceneName` and naming the buffer, its size and the limit when a
+    // buffer exceeds GL_MAX_SHADER_STORAGE_BLOCK_SIZE (or `maxBufferBytes`, when that is positive
+    // and smaller: a budget of one's own), or the texture array exceeds GL_MAX_TEXTURE_SIZE /
     // GL_MAX_ARRAY_TEXTURE_LAYERS. A scene without textures gets a 1×1 white layer, so the
     // sampler is always complete.
-    explicit GpuSceneBuffers(const bvh::GpuScene& scene, std::string_view sceneName = "scene");
+    explicit GpuSceneBuffers(const bvh::GpuScene& scene, std::string_view sceneName = "scene",
+                             long long maxBufferBytes = 0);
 
     GpuSceneBuffers(GpuSceneBuffers&&) noexcept = default;
     GpuSceneBuffers& operator=(GpuSceneBuffers&&) noexcept = default;

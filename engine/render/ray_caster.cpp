@@ -27,6 +27,10 @@ void RayCaster::setRays(std::span<const gpu::Ray> rays) {
 
 double RayCaster::cast(const GpuSceneBuffers& scene, RayQuery query) {
     scene.bind();
+    return castOnBoundScene(query);
+}
+
+double RayCaster::castOnBoundScene(RayQuery query) {
     glUseProgram(program_.id());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, ES_BINDING_RAYS, rays_.id());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, ES_BINDING_HITS, hits_.id());

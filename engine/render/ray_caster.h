@@ -36,6 +36,9 @@ public:
     // Casts every ray set by setRays against `scene`; returns the wall time from the first
     // dispatch to glFinish, in seconds.
     double cast(const GpuSceneBuffers& scene, RayQuery query);
+    // The same against whatever buffers are bound at the ES_BINDING_* scene points now (tests
+    // that bind hand-made, unvalidated buffers to check that traversal stays bounded).
+    double castOnBoundScene(RayQuery query);
 
     // The hits of the last cast, one per ray. Any-hit: triangle = 0 when occluded, else ES_INVALID_INDEX.
     [[nodiscard]] std::vector<gpu::RayHit> hits() const;

@@ -1,0 +1,121 @@
+#include "render/gpu_scene_buffers.h"
+
+#include <algorithm>
+#include <array>
+#include <vector>
+
+#include "bvh/gpu_bytes.h"
+#include "bvh/validate.h"
+#include "core/error.h"
+
+namespace eyesim::render {
+namespace {
+
+// GL_MAX_SHADER_STORAGE_BLOCK_SIZE is a 64-bit query (128 MiB on llvmpipe, 2 GiB+ on GPUs).
+long long maxShaderStorageBlockBytes() {
+    GLint64 value = 0;
+    glGetInteger64v(GL_MAX_SHADER_STORAGE_BLOCK_SIZE, &value);
+    return static_cast<long long>(value);
+}
+
+int glInteger(GLenum name) {
+    GLint value = 0;
+    glGetIntegerv(name, &value);
+    return value;
+}
+
+template <typename T>
+gl::Buffer uploadArray(const std::vector<T>& items, std::size_t& total) {
+    const std::size_t bytes = items.size() * sizeof(T);
+    total += bytes;
+    // No GL_DYNAMIC_STORAGE_BIT: the scene is immutable once uploaded.
+    return gl::makeBuffer(bytes, items.empty() ? nullptr : items.data(), 0);
+}
+
+// The texture array: SRGB8_ALPHA8 with a full mip chain (trilinear minification), repeat wrapping
+// is done in the shader through Material::uvTransform, so the sampler clamps at layer edges.
+gl::Texture uploadTextures(const bvh::TextureArray& textures, std::string_view sceneName, std::size_t& total) {
+    static constexpr std::array<std::uint8_t, 4> kWhite = {255, 255, 255, 255};
+    const bool empty = textures.layers <= 0 || textures.width <= 0 || textures.height <= 0;
+    const int width = empty ? 1 : textures.width;
+    const int height = empty ? 1 : textures.height;
+    const int layers = empty ? 1 : textures.layers;
+    const std::size_t bytes = static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 4u *
+                              static_cast<std::size_t>(layers);
+    if (!empty && textures.rgba.size() != bytes) {
+        throw InputError(std::string(sceneName) + ": the texture array holds " + std::to_string(textures.rgba.size()) +
+                         " bytes, expected " + std::to_string(bytes) + " for " + std::to_string(width) + "x" +
+                         std::to_string(height) + "x" + std::to_string(layers) + " RGBA8 texels");
+    }
+    const int maxSize = glInteger(GL_MAX_TEXTURE_SIZE);
+    const int maxLayers = glInteger(GL_MAX_ARRAY_TEXTURE_LAYERS);
+    if (width > maxSize || height > maxSize) {
+        throw InputError(std::string(sceneName) + ": texture layers of " + std::to_string(width) + "x" +
+                         std::to_string(height) + " texels exceed this GL's GL_MAX_TEXTURE_SIZE of " +
+                         std::to_string(maxSize));
+    }
+    if (layers > maxLayers) {
+        throw InputError(std::string(sceneName) + ": " + std::to_string(layers) +
+                         " texture layers exceed this GL's GL_MAX_ARRAY_TEXTURE_LAYERS of " + std::to_string(maxLayers));
+    }
+    int levels = 1;
+    while ((std::max(width, height) >> levels) > 0) ++levels;
+
+    gl::Texture texture = gl::makeTexture(GL_TEXTURE_2D_ARRAY);
+    glTextureStorage3D(texture.id(), levels, GL_SRGB8_ALPHA8, width, height, layers);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glTextureSubImage3D(texture.id(), 0, 0, 0, 0, width, height, layers, GL_RGBA, GL_UNSIGNED_BYTE,
+                        empty ? kWhite.data() : textures.rgba.data());
+    glGenerateTextureMipmap(texture.id());
+    glTextureParameteri(texture.id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+    glTextureParameteri(texture.id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTextureParameteri(texture.id(), GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTextureParameteri(texture.id(), GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    total += bytes;
+    return texture;
+}
+
+} // namespace
+
+GpuSceneBuffers::GpuSceneBuffers(const bvh::GpuScene& scene, std::string_view sceneName, long long maxBufferBytes) {
+    long long limit = maxShaderStorageBlockBytes();
+    if (maxBufferBytes > 0) limit = std::min(limit, maxBufferBytes);
+    try {
+        bvh::validateGpuScene(scene);
+        bvh::checkGpuBudget(scene, static_cast<std::size_t>(std::max(limit, 0LL)));
+    } catch (const InputError& e) {
+        throw InputError(std::string(sceneName) + ": " + e.what());
+    }
+    std::size_t total = 0;
+    nodes_ = uploadArray(scene.nodes, total);
+    triVerts_ = uploadArray(scene.triVerts, total);
+    triNormals_ = uploadArray(scene.triNormals, total);
+    triUVs_ = uploadArray(scene.triUVs, total);
+    triInfo_ = uploadArray(scene.triInfo, total);
+    materials_ = uploadArray(scene.materials, total);
+    lights_ = uploadArray(scene.lights, total);
+    const std::vector<gpu::SceneGlobals> globals = {scene.globals};
+    globals_ = uploadArray(globals, total);
+    textures_ = uploadTextures(scene.textures, sceneName, total);
+    nodeCount_ = scene.nodes.size();
+    triangleCount_ = scene.triVerts.size();
+    materialCount_ = scene.materials.size();
+    lightCount_ = scene.lights.size();
+    bytes_ = total;
+}
+
+void GpuSceneBuffers::bind() const {
+    // An empty attribute has a 16-byte placeholder buffer (gl::makeBuffer): bound with size 0 in
+    // the shader's eyes, because .length() of a 48-byte struct array over 16 bytes is 0.
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, ES_BINDING_BVH_NODES, nodes_.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, ES_BINDING_TRI_VERTS, triVerts_.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, ES_BINDING_TRI_NORMALS, triNormals_.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, ES_BINDING_TRI_UVS, triUVs_.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, ES_BINDING_TRI_INFO, triInfo_.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, ES_BINDING_MATERIALS, materials_.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, ES_BINDING_LIGHTS, lights_.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, ES_BINDING_SCENE_GLOBALS, globals_.id());
+    glBindTextureUnit(ES_TEXTURE_UNIT_SCENE, textures_.id());
+}
+
+} // namespace eyesim::render
