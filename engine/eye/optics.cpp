@@ -1,5 +1,6 @@
 #include "eye/optics.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "eye/corrections.h"
@@ -40,8 +41,10 @@ Defocus defocusAt(const EyeState& s, double distanceM) {
     d.sphericalD = meanPower(d.matrix);
     d.meridians = principalMeridians(d.matrix);
     d.blurArcmin = blurArcmin(s.pupilDiameterMm, d.sphericalD);
-    d.blurArcminLow = blurArcmin(s.pupilDiameterMm, d.meridians.low);
-    d.blurArcminHigh = blurArcmin(s.pupilDiameterMm, d.meridians.high);
+    const double a = blurArcmin(s.pupilDiameterMm, d.meridians.low);
+    const double b = blurArcmin(s.pupilDiameterMm, d.meridians.high);
+    d.blurArcminLow = std::min(a, b);
+    d.blurArcminHigh = std::max(a, b);
     return d;
 }
 

@@ -39,8 +39,8 @@ struct Defocus {
     double sphericalD = 0.0;
     Meridians meridians;
     double blurArcmin = 0.0;              // a·|mean(Δ)| — SPEC's circle of least confusion figure
-    double blurArcminLow = 0.0;           // a·|λ| per principal meridian (ascending λ)
-    double blurArcminHigh = 0.0;
+    double blurArcminLow = 0.0;           // a·|λ| of the principal meridians: the smaller
+    double blurArcminHigh = 0.0;          // and the larger
 };
 [[nodiscard]] Defocus defocusAt(const EyeState& s, double distanceM);
 

@@ -64,22 +64,22 @@ const json& object(const json& j, const std::string& path) {
     return j;
 }
 
-// "refraction": {"rx": "-2.00 -1.00 x 90"} or {"sphere_d", "cylinder_d", "axis_deg"}, + "vertex_mm".
+// "refraction": {"rx": "-2.00 -1.00 x 90"} or {"sphere", "cylinder", "axis"}, + "vertex_mm".
 void readRefraction(const json& j, const std::string& path, EyeModel& eye) {
     object(j, path);
-    rejectUnknownKeys(j, path, {"rx", "sphere_d", "cylinder_d", "axis_deg", "vertex_mm"});
+    rejectUnknownKeys(j, path, {"rx", "sphere", "cylinder", "axis", "vertex_mm"});
     if (const json* rx = child(j, "rx")) {
-        if (child(j, "sphere_d") || child(j, "cylinder_d") || child(j, "axis_deg")) {
-            fail(path, "give either \"rx\" or sphere_d/cylinder_d/axis_deg, not both");
+        if (child(j, "sphere") || child(j, "cylinder") || child(j, "axis")) {
+            fail(path, "give either \"rx\" or sphere/cylinder/axis, not both");
         }
         eye.refraction = parsePrescription(string(*rx, path + ".rx"), path + ".rx");
     } else {
         Prescription p;
-        if (const json* s = child(j, "sphere_d")) p.sphereD = numberInRange(*s, path + ".sphere_d", -kMaxSphereD, kMaxSphereD, " D");
-        if (const json* c = child(j, "cylinder_d")) p.cylinderD = numberInRange(*c, path + ".cylinder_d", -kMaxCylinderD, kMaxCylinderD, " D");
-        const json* a = child(j, "axis_deg");
-        if (a) p.axisDeg = numberInRange(*a, path + ".axis_deg", 0.0, 180.0, "");
-        if (p.cylinderD != 0.0 && !a) fail(path + ".cylinder_d", formatNumber(p.cylinderD) + " needs axis_deg (0–180)");
+        if (const json* s = child(j, "sphere")) p.sphereD = numberInRange(*s, path + ".sphere", -kMaxSphereD, kMaxSphereD, " D");
+        if (const json* c = child(j, "cylinder")) p.cylinderD = numberInRange(*c, path + ".cylinder", -kMaxCylinderD, kMaxCylinderD, " D");
+        const json* a = child(j, "axis");
+        if (a) p.axisDeg = numberInRange(*a, path + ".axis", 0.0, 180.0, "");
+        if (p.cylinderD != 0.0 && !a) fail(path + ".cylinder", formatNumber(p.cylinderD) + " needs axis (0–180)");
         p.axisDeg = normaliseAxisDeg(p.axisDeg);
         eye.refraction = p;
     }
