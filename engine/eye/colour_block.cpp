@@ -1,5 +1,7 @@
 #include "eye/colour_block.h"
 
+#include <array>
+#include <charconv>
 #include <cmath>
 #include <string>
 
@@ -19,7 +21,9 @@ glm::vec4 matrixRow(const glm::dmat3& m, int row) {
 gpu::ColourBlock packColourBlock(const CvdTransform& transform, double exposure, bool toneMap,
                                  bool linearOutput) {
     if (!std::isfinite(exposure) || exposure <= 0.0) {
-        throw InputError("exposure: " + std::to_string(exposure) + " is not a finite number > 0");
+        std::array<char, 32> text{};
+        const auto end = std::to_chars(text.data(), text.data() + text.size(), exposure).ptr;
+        throw InputError("exposure: " + std::string(text.data(), end) + " is not a finite number > 0");
     }
     gpu::ColourBlock block{};
     block.m1Row0 = matrixRow(transform.matrix1, 0);

@@ -28,7 +28,7 @@ enum class CvdTransformKind { Identity, SingleMatrix, HalfPlanes };
 struct CvdTransform {
     CvdTransformKind kind = CvdTransformKind::Identity;
     CvdType type = CvdType::None;
-    CvdModel model = CvdModel::Auto;   // the model actually used (never Auto unless kind is Identity)
+    CvdModel model = CvdModel::Auto;   // the model used for protan/deutan/tritan (auto resolved); as given for achromat
     double severity = 0.0;             // 0–1, as given
     glm::dmat3 matrix1{1.0};           // linear RGB → linear RGB (glm: column-major, out = M · in)
     glm::dmat3 matrix2{1.0};           // HalfPlanes only: the matrix for dot(rgb, sepNormalRgb) < 0

@@ -45,6 +45,12 @@ TEST(ColourBlock, PacksModesAndParameters) {
 
 TEST(ColourBlock, ExposureMustBeFinitePositive) {
     const CvdTransform t = makeCvdTransform(CvdType::None);
+    try {
+        packColourBlock(t, -1.5, false);
+        ADD_FAILURE() << "no InputError";
+    } catch (const InputError& e) {
+        EXPECT_STREQ(e.what(), "exposure: -1.5 is not a finite number > 0");
+    }
     EXPECT_THROW(packColourBlock(t, 0.0, false), InputError);
     EXPECT_THROW(packColourBlock(t, -1.0, false), InputError);
     EXPECT_THROW(packColourBlock(t, std::nan(""), false), InputError);
