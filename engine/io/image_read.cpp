@@ -50,8 +50,9 @@ scene::Texture decode(OIIO::ImageInput& in, const std::string& name) {
     const std::size_t h = static_cast<std::size_t>(spec.height);
     if (w * h * 4 > kMaxImageDecodedBytes)
         throw InputError(name + ": " + std::to_string(spec.width) + "×" + std::to_string(spec.height) +
-                         " px decodes to " + std::to_string(w * h * 4 >> 20) + " MiB, over the " +
-                         std::to_string(kMaxImageDecodedBytes >> 20) + " MiB limit");
+                         " px decodes to " + std::to_string(w * h * 4) + " bytes of RGBA8, over the " +
+                         std::to_string(kMaxImageDecodedBytes) + "-byte (" + std::to_string(kMaxImageDecodedBytes >> 20) +
+                         " MiB) limit");
 
     const int channels = std::min(spec.nchannels, 4);
     // Floating-point files hold linear values unless they say otherwise; integer files are
@@ -94,6 +95,14 @@ scene::Texture decode(OIIO::ImageInput& in, const std::string& name) {
     return tex;
 }
 
+// Colour as stored in the file: OIIO would otherwise premultiply by alpha on reading (PNG,
+// TGA, ...), while textures here keep straight (unassociated) alpha.
+OIIO::ImageSpec readConfig() {
+    OIIO::ImageSpec config;
+    config.attribute("oiio:UnassociatedAlpha", 1);
+    return config;
+}
+
 // Picks a file-name extension for OIIO's decoder choice from the MIME type or magic bytes.
 std::string extensionFor(std::span<const std::uint8_t> b, const std::string& mimeType) {
     if (mimeType == "image/png") return ".png";
@@ -116,7 +125,8 @@ scene::Texture readImage(const std::filesystem::path& path) {
     std::error_code ec;
     if (!std::filesystem::exists(path, ec)) throw InputError(name + ": no such file");
     if (!std::filesystem::is_regular_file(path, ec)) throw InputError(name + ": not a regular file");
-    auto in = OIIO::ImageInput::open(name);
+    const OIIO::ImageSpec config = readConfig();
+    auto in = OIIO::ImageInput::open(name, &config);
     if (!in) throw InputError(name + ": cannot read image: " + oiioReason(nullptr));
     return decode(*in, name);
 }
@@ -130,7 +140,11 @@ scene::Texture readImageFromMemory(std::span<const std::uint8_t> bytes, const st
                          (mimeType.empty() ? std::string() : " (mimeType \"" + mimeType + "\")") +
                          "; PNG, JPEG, BMP, TIFF and EXR are supported");
     OIIO::Filesystem::IOMemReader reader(bytes.data(), bytes.size());
-    auto in = OIIO::ImageInput::open("memory" + ext, nullptr, &reader);
+    OIIO::ImageSpec config = readConfig();
+    // With a config, OIIO's decoders take the proxy from the config rather than the argument.
+    void* proxy = &reader;
+    config.attribute("oiio:ioproxy", OIIO::TypeDesc::PTR, &proxy);
+    auto in = OIIO::ImageInput::open("memory" + ext, &config, &reader);
     if (!in) throw InputError(name + ": cannot decode image: " + oiioReason(nullptr));
     return decode(*in, name);
 }

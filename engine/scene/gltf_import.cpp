@@ -512,10 +512,18 @@ struct Importer {
         vertices = triangles = 0;
         auto attr = p.attributes.find("POSITION");
         if (attr == p.attributes.end() || attr->second < 0 || static_cast<std::size_t>(attr->second) >= model.accessors.size()) return;
+        const std::string place = "meshes[" + str(meshIndex) + "].primitives[" + str(primIndex) + "]";
         vertices = model.accessors[static_cast<std::size_t>(attr->second)].count;
+        if (vertices > kMaxVerticesTotal)
+            fail(place + ".attributes.POSITION: accessors[" + str(attr->second) + "]",
+                 "count " + str(vertices) + " is over the limit of " + str(kMaxVerticesTotal));
         std::size_t n = vertices;
-        if (p.indices >= 0 && static_cast<std::size_t>(p.indices) < model.accessors.size())
+        if (p.indices >= 0 && static_cast<std::size_t>(p.indices) < model.accessors.size()) {
             n = model.accessors[static_cast<std::size_t>(p.indices)].count;
+            if (n > 3 * kMaxTrianglesTotal)
+                fail(place + ".indices: accessors[" + str(p.indices) + "]",
+                     "count " + str(n) + " is over the limit of " + str(3 * kMaxTrianglesTotal));
+        }
         if (p.mode == TINYGLTF_MODE_TRIANGLES) triangles = n / 3;
         else if (p.mode == TINYGLTF_MODE_TRIANGLE_STRIP || p.mode == TINYGLTF_MODE_TRIANGLE_FAN) triangles = n >= 3 ? n - 2 : 0;
     }
