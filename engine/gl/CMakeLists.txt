@@ -1,7 +1,7 @@
 file(GLOB EYESIM_GL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(eyesim_gl STATIC ${EYESIM_GL_SOURCES})
 pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
-pkg_check_modules(GLFW3 REQUIRED IMPORTED_TARGET glfw3)
+pkg_check_modules(GLFW3 REQUIRED IMPORTED_TARGET GLOBAL glfw3)
 target_link_libraries(eyesim_gl PUBLIC eyesim_core eyesim_glad eyesim_glsl
                       PRIVATE PkgConfig::EGL PkgConfig::GLFW3 eyesim_warnings)
 if(EYESIM_WITH_OSMESA)
