@@ -35,6 +35,7 @@ struct Options {
     int windowWidth = 1440;
     int windowHeight = 900;
     std::string screenshot; // non-empty: render `frames` frames, save the window, exit
+    std::string saveViews;  // with --screenshot: also save each view's retina image as PREFIX-K.png
     int frames = 4;
 };
 
@@ -156,6 +157,14 @@ int run(const Options& options) {
         }
         if (!options.screenshot.empty() && framesShown >= options.frames + 1) {
             saveWindow(window->window(), options.screenshot);
+            if (!options.saveViews.empty()) {
+                for (std::size_t i = 0; i < session.views().size(); ++i) {
+                    const std::string path = options.saveViews + "-" + std::to_string(i) + ".png";
+                    io::writePng8(path, session.retina().widthPx, session.retina().heightPx, session.views()[i].display,
+                                  {{"Software", "eyesim-studio"}, {"eyesim:view", session.views()[i].title}});
+                    std::printf("saved %s (%s)\n", path.c_str(), session.views()[i].title.c_str());
+                }
+            }
             break;
         }
         window->swapBuffers();
@@ -183,6 +192,7 @@ int main(int argc, char** argv) {
     app.add_option("--window-width", o.windowWidth, "Window width, px")->check(CLI::Range(320, 16384));
     app.add_option("--window-height", o.windowHeight, "Window height, px")->check(CLI::Range(240, 16384));
     app.add_option("--screenshot", o.screenshot, "Render --frames frames, save the window as this PNG and exit");
+    app.add_option("--save-views", o.saveViews, "With --screenshot: also save each retina view as PREFIX-K.png");
     app.add_option("--frames", o.frames, "Frames to accumulate before --screenshot")->check(CLI::Range(1, 10000));
     try {
         app.parse(argc, argv);
