@@ -10,7 +10,9 @@
 
 #include "scene/scene.h"
 
-namespace eyesim::scene {
+namespace eyesim::builtin_test {
+
+using scene::Mesh;
 
 struct Bounds {
     glm::vec3 min{std::numeric_limits<float>::max()};
@@ -19,7 +21,7 @@ struct Bounds {
     [[nodiscard]] glm::vec3 centre() const { return 0.5f * (min + max); }
 };
 
-inline Bounds meshBounds(const Mesh& mesh) {
+inline Bounds boundsOf(const Mesh& mesh) {
     Bounds b;
     for (const glm::vec3& p : mesh.positions) {
         b.min = glm::min(b.min, p);
@@ -58,4 +60,4 @@ inline void expectValidMesh(const Mesh& mesh) {
     }
 }
 
-} // namespace eyesim::scene
+} // namespace eyesim::builtin_test

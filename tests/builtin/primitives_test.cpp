@@ -15,6 +15,9 @@
 namespace eyesim::scene {
 namespace {
 
+using builtin_test::Bounds;
+using builtin_test::expectValidMesh;
+
 constexpr double kPi = std::numbers::pi;
 
 // Signed volume by the divergence theorem: Σ p0·(p1×p2)/6 over triangles; positive exactly when
@@ -64,7 +67,7 @@ TEST(Primitives, PlaneIsCentredFacesPlusZAndMapsUvFromBottomLeft) {
     expectValidMesh(plane);
     ASSERT_EQ(plane.indices.size(), 6u);
     EXPECT_NEAR(surfaceArea(plane), 2.0, 1e-6);
-    const Bounds b = meshBounds(plane);
+    const Bounds b = builtin_test::boundsOf(plane);
     EXPECT_FLOAT_EQ(b.min.x, -1.0f);
     EXPECT_FLOAT_EQ(b.max.x, 1.0f);
     EXPECT_FLOAT_EQ(b.min.y, -0.5f);
@@ -124,7 +127,7 @@ TEST(Primitives, CylinderIsClosedAlongPlusYWithOutwardNormals) {
     const double area = 2.0 * kPi * r * h + 2.0 * kPi * r * r;
     EXPECT_NEAR(signedVolume(cylinder) / volume, 1.0, 0.01);
     EXPECT_NEAR(surfaceArea(cylinder) / area, 1.0, 0.01);
-    const Bounds b = meshBounds(cylinder);
+    const Bounds b = builtin_test::boundsOf(cylinder);
     EXPECT_NEAR(b.min.y, -0.2f, 1e-6f);
     EXPECT_NEAR(b.max.y, 0.2f, 1e-6f);
     EXPECT_NEAR(b.max.x, r, 1e-6f);
@@ -140,7 +143,7 @@ TEST(Primitives, TransformMovesPositionsAndNormals) {
         EXPECT_NEAR(n.x, 1.0f, 1e-6f);
         EXPECT_NEAR(n.z, 0.0f, 1e-6f);
     }
-    const Bounds b = meshBounds(plane);
+    const Bounds b = builtin_test::boundsOf(plane);
     EXPECT_NEAR(0.5f * (b.min.x + b.max.x), 1.0f, 1e-6f);
     EXPECT_NEAR(0.5f * (b.min.y + b.max.y), 2.0f, 1e-6f);
     EXPECT_NEAR(0.5f * (b.min.z + b.max.z), 3.0f, 1e-6f);
