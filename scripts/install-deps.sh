@@ -14,6 +14,8 @@ packages=(
   libembree-dev libtinygltf-dev libtinyobjloader-dev nlohmann-json3-dev libcli11-dev
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev xvfb xauth
+  # GLSL syntax check of the shared headers (tests/eye: eye_rays_glsl_compiles)
+  glslang-tools
 )
 
 missing=()

@@ -73,21 +73,12 @@ ES_FN vec2 es_chiefSlope(vec4 retina, vec2 pixelCentre) {
 // ---------------------------------------------------------------------------------------------
 // Pupil samplers (points in the unit disk; multiply by the pupil radius)
 
-// Shirley & Chiu 1997 concentric map of [0,1)² onto the unit disk: area-preserving, so uniform
-// points in the square give uniform points in the disk, and square strata stay compact.
-ES_FN vec2 es_concentricDisk(vec2 u) {
-    vec2 a = 2.0f * u - vec2(1.0f);
-    if (a.x == 0.0f && a.y == 0.0f) return vec2(0.0f);
-    float r;
-    float phi;
-    if (abs(a.x) > abs(a.y)) {
-        r = a.x;
-        phi = (ES_PI / 4.0f) * (a.y / a.x);
-    } else {
-        r = a.y;
-        phi = (ES_PI / 2.0f) - (ES_PI / 4.0f) * (a.x / a.y);
-    }
-    return r * vec2(cos(phi), sin(phi));
+// Area-preserving polar map of [0,1)² onto the unit disk: r = sqrt(u.x), θ = 2π·u.y, so r² = u.x and
+// uniform points in the square give uniform points in the disk.
+ES_FN vec2 es_polarDisk(vec2 u) {
+    float r = sqrt(u.x);
+    float theta = 2.0f * ES_PI * u.y;
+    return r * vec2(cos(theta), sin(theta));
 }
 
 // The per-frame Cranley–Patterson shift (a point of [0,1)²), from the frame index and seed.
@@ -96,27 +87,39 @@ ES_FN vec2 es_cranleyPattersonShift(uint frame, uint seed) {
     return vec2(es_unitFloat(h), es_unitFloat(es_hash(h)));
 }
 
-// Area-uniform stratified sample `index` of `count` (SPEC §2's default sampler). The unit square is
-// cut into `count` strata of equal area 1/count: cols = ceil(sqrt(count)) columns; full rows of
-// `cols` cells of height cols/count, and a last row of the k = count − cols·(rows − 1) remaining cells
-// of width 1/k and height k/count. Sample `index` is its stratum's centre, shifted (mod 1) by the
-// frame's Cranley–Patterson shift, then mapped to the disk by es_concentricDisk. Deterministic in
-// (index, count, frame, seed); every shifted point is uniform over the square, so accumulation over
-// frames converges to the exact disk for any count.
+// Area-uniform stratified sample `index` of `count` (SPEC §2's default sampler).
+// Samples come in antithetic pairs (2p, 2p + 1) over M = ceil(count/2) base points. The unit square
+// is cut into M strata of equal area 1/M: cols = ceil(sqrt(M)) columns; full rows of `cols` cells
+// of height cols/M, and a last row of the k = M − cols·(rows − 1) remaining cells of width 1/k. Base
+// point p sits in stratum p at the cell-relative point given by the frame's Cranley–Patterson shift
+// (from frame and seed; the same for every cell, i.e. a toroidal shift of the stratified grid);
+// its partner is (1 − u.x, u.y + ½ mod 1). es_polarDisk then maps the square to the disk.
+// Properties: deterministic in (index, count, frame, seed); every sample is uniform over the square
+// across frames, so accumulation converges to the exact disk for any count; within every frame
+// the mean r² is exactly R²/2 for even counts (pairs) and the centroid is at the centre for full
+// rows (evenly spaced angles, equal radii per row) — a one-frame spot is not biased.
 ES_FN vec2 es_pupilSampleStratified(uint index, uint count, uint frame, uint seed) {
     uint n = max(count, 1u);
-    uint cols = uint(ceil(sqrt(float(n))));
-    while (cols * cols < n) cols += 1u; // guard against sqrt rounding down
-    while (cols > 1u && (cols - 1u) * (cols - 1u) >= n) cols -= 1u;
-    uint rows = (n + cols - 1u) / cols;
-    uint row = index / cols;
-    uint col = index - row * cols;
-    float rowHeight = float(cols) / float(n);
+    uint m = (n + 1u) / 2u;
+    uint p = min(index / 2u, m - 1u);
+    uint cols = uint(ceil(sqrt(float(m))));
+    while (cols * cols < m) cols += 1u; // guard against sqrt rounding
+    while (cols > 1u && (cols - 1u) * (cols - 1u) >= m) cols -= 1u;
+    uint rows = (m + cols - 1u) / cols;
+    uint row = p / cols;
+    uint col = p - row * cols;
+    float rowHeight = float(cols) / float(m);
     uint inRow = cols;
-    if (row + 1u == rows) inRow = n - cols * (rows - 1u);
-    vec2 u = vec2((float(col) + 0.5f) / float(inRow), (float(row) + 0.5f) * rowHeight);
-    if (row + 1u == rows) u.y = float(rows - 1u) * rowHeight + 0.5f * float(inRow) / float(n);
-    return es_concentricDisk(fract(u + es_cranleyPattersonShift(frame, seed)));
+    float y0 = float(row) * rowHeight;
+    float cellHeight = rowHeight;
+    if (row + 1u == rows) {
+        inRow = m - cols * (rows - 1u);
+        cellHeight = 1.0f - y0;
+    }
+    vec2 offset = es_cranleyPattersonShift(frame, seed);
+    vec2 u = vec2((float(col) + offset.x) / float(inRow), y0 + offset.y * cellHeight);
+    if ((index & 1u) == 1u) u = vec2(1.0f - u.x, fract(u.y + 0.5f));
+    return es_polarDisk(clamp(u, vec2(0.0f), vec2(1.0f)));
 }
 
 // The paper's pattern as SPEC §2 reads it: sample 0 is the centre; sample 1 + d·n + p lies on
