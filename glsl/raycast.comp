@@ -1,6 +1,7 @@
 // Casts a buffer of rays against the scene's BVH and writes one hit record per ray
-// (engine/render/ray_caster.h). One invocation per ray; rays [es_firstRay, es_firstRay + es_rayCount)
-// of the buffer are cast by this dispatch, so long lists go in several short dispatches.
+// (engine/render/ray_caster.h). One invocation per ray. Each dispatch sees one chunk of the ray
+// list: the caller binds that chunk's range of the ray and hit buffers (glBindBufferRange), so
+// lists longer than GL_MAX_SHADER_STORAGE_BLOCK_SIZE go in several short dispatches.
 // ES_RAYCAST_LOCAL_SIZE (a define from the caller, default 64) sets the workgroup width.
 #include "shared/ray_layout.h"
 #include "bvh_traverse.glsl"
@@ -18,15 +19,12 @@ layout(std430, binding = ES_BINDING_HITS) writeonly restrict buffer EsHits {
     RayHit es_hits[];
 };
 
-layout(location = 0) uniform uint es_firstRay;
-layout(location = 1) uniform uint es_rayCount;
-layout(location = 2) uniform uint es_mode;
+layout(location = 0) uniform uint es_rayCount; // rays in this chunk
+layout(location = 1) uniform uint es_mode;     // ES_RAYCAST_*
 
 void main() {
-    uint local = gl_GlobalInvocationID.x;
-    if (local >= es_rayCount) return;
-    uint index = es_firstRay + local;
-    if (index >= uint(es_rays.length()) || index >= uint(es_hits.length())) return;
+    uint index = gl_GlobalInvocationID.x;
+    if (index >= es_rayCount || index >= uint(es_rays.length()) || index >= uint(es_hits.length())) return;
     Ray ray = es_rays[index];
     if (es_mode == ES_RAYCAST_ANY) {
         bool occluded = es_traceAnyRange(ray.origin, ray.direction, ray.tMin, ray.tMax);

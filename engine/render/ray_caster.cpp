@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <stdexcept>
 #include <string>
 
 #include "core/error.h"
@@ -14,7 +15,22 @@ RayCaster::RayCaster(const RayCasterSettings& settings) : settings_(settings) {
         throw InputError("ray caster: workgroup width " + std::to_string(settings_.localSize) +
                          " is outside 1–1024");
     }
-    if (settings_.raysPerDispatch == 0) settings_.raysPerDispatch = 1;
+    // Chunks start at multiples of kRayAlignment rays, so every bound range offset is a multiple
+    // of 256 · 16 = 4096 bytes (GL_SHADER_STORAGE_BUFFER_OFFSET_ALIGNMENT is at most 256 in
+    // practice), and one chunk's ray range stays under GL_MAX_SHADER_STORAGE_BLOCK_SIZE.
+    constexpr std::size_t kRayAlignment = 256;
+    GLint64 maxBlockBytes = 0;
+    glGetInteger64v(GL_MAX_SHADER_STORAGE_BLOCK_SIZE, &maxBlockBytes);
+    GLint offsetAlignment = 0;
+    glGetIntegerv(GL_SHADER_STORAGE_BUFFER_OFFSET_ALIGNMENT, &offsetAlignment);
+    if (offsetAlignment > static_cast<GLint>(kRayAlignment * sizeof(gpu::RayHit))) {
+        throw std::runtime_error("ray caster: GL_SHADER_STORAGE_BUFFER_OFFSET_ALIGNMENT " +
+                                 std::to_string(offsetAlignment) + " is larger than 4096 bytes");
+    }
+    const std::size_t maxRays = static_cast<std::size_t>(maxBlockBytes) / sizeof(gpu::Ray);
+    std::size_t perDispatch = std::min(std::max<std::size_t>(settings_.raysPerDispatch, 1), maxRays);
+    perDispatch = std::max(kRayAlignment, perDispatch / kRayAlignment * kRayAlignment);
+    raysPerDispatch_ = perDispatch;
     program_ = gl::buildProgram({{GL_COMPUTE_SHADER, "raycast.comp"}},
                                 {{"ES_RAYCAST_LOCAL_SIZE", std::to_string(settings_.localSize)}});
 }
@@ -32,15 +48,17 @@ double RayCaster::cast(const GpuSceneBuffers& scene, RayQuery query) {
 
 double RayCaster::castOnBoundScene(RayQuery query) {
     glUseProgram(program_.id());
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, ES_BINDING_RAYS, rays_.id());
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, ES_BINDING_HITS, hits_.id());
-    glUniform1ui(2, query == RayQuery::Any ? ES_RAYCAST_ANY : ES_RAYCAST_CLOSEST);
+    glUniform1ui(1, query == RayQuery::Any ? ES_RAYCAST_ANY : ES_RAYCAST_CLOSEST);
     const auto localSize = static_cast<std::size_t>(settings_.localSize);
     const auto start = std::chrono::steady_clock::now();
-    for (std::size_t first = 0; first < rayCount_; first += settings_.raysPerDispatch) {
-        const std::size_t count = std::min(settings_.raysPerDispatch, rayCount_ - first);
-        glUniform1ui(0, static_cast<GLuint>(first));
-        glUniform1ui(1, static_cast<GLuint>(count));
+    for (std::size_t first = 0; first < rayCount_; first += raysPerDispatch_) {
+        const std::size_t count = std::min(raysPerDispatch_, rayCount_ - first);
+        glBindBufferRange(GL_SHADER_STORAGE_BUFFER, ES_BINDING_RAYS, rays_.id(),
+                          static_cast<GLintptr>(first * sizeof(gpu::Ray)), static_cast<GLsizeiptr>(count * sizeof(gpu::Ray)));
+        glBindBufferRange(GL_SHADER_STORAGE_BUFFER, ES_BINDING_HITS, hits_.id(),
+                          static_cast<GLintptr>(first * sizeof(gpu::RayHit)),
+                          static_cast<GLsizeiptr>(count * sizeof(gpu::RayHit)));
+        glUniform1ui(0, static_cast<GLuint>(count));
         glDispatchCompute(static_cast<GLuint>((count + localSize - 1) / localSize), 1, 1);
     }
     glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT); // the hits are read back with glGetNamedBufferSubData

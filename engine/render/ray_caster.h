@@ -22,7 +22,8 @@ enum class RayQuery { Closest, Any };
 
 struct RayCasterSettings {
     int localSize = 64;                       // workgroup width (ES_RAYCAST_LOCAL_SIZE), 1–1024
-    std::size_t raysPerDispatch = 1u << 20;   // long lists are cast in dispatches of at most this many rays
+    std::size_t raysPerDispatch = 1u << 20;   // rays per dispatch (rounded down to a multiple of 256, at
+                                              // least 256, at most what one shader storage block holds)
 };
 
 class RayCaster {
@@ -54,6 +55,7 @@ private:
     gl::Buffer rays_;
     gl::Buffer hits_;
     std::size_t rayCount_ = 0;
+    std::size_t raysPerDispatch_ = 0;
 };
 
 } // namespace eyesim::render

@@ -25,9 +25,15 @@ void checkGrid(const RetinaGrid& grid) {
     }
 }
 
-// EyeBlock.retina for a square-pixel grid with horizontal field `fovDeg` (eye_layout.h: slope
-// step per pixel along image x and y, y negative, then the top-left pixel centre's slope).
-glm::vec4 retinaBlock(const RetinaGrid& grid) {
+glm::vec2 pixelCentre(int x, int y) {
+    return {static_cast<float>(x) + 0.5f, static_cast<float>(y) + 0.5f};
+}
+
+} // namespace
+
+// Square pixels, horizontal field fovDeg.
+glm::vec4 retinaSlopes(const RetinaGrid& grid) {
+    checkGrid(grid);
     const double halfWidth = std::tan(0.5 * grid.fovDeg * 3.14159265358979323846 / 180.0);
     const double step = 2.0 * halfWidth / grid.width;
     const double halfHeight = 0.5 * step * grid.height;
@@ -35,15 +41,9 @@ glm::vec4 retinaBlock(const RetinaGrid& grid) {
             static_cast<float>(halfHeight - 0.5 * step)};
 }
 
-glm::vec2 pixelCentre(int x, int y) {
-    return {static_cast<float>(x) + 0.5f, static_cast<float>(y) + 0.5f};
-}
-
-} // namespace
-
 std::vector<gpu::Ray> makePinholeRays(const RetinaGrid& grid) {
     checkGrid(grid);
-    const glm::vec4 retina = retinaBlock(grid);
+    const glm::vec4 retina = retinaSlopes(grid);
     std::vector<gpu::Ray> rays;
     rays.reserve(static_cast<std::size_t>(grid.width) * static_cast<std::size_t>(grid.height));
     for (int y = 0; y < grid.height; ++y) {
@@ -68,7 +68,7 @@ std::vector<gpu::Ray> makeLensRays(const RetinaGrid& grid, const LensRaySettings
     if (!(lens.focusDistanceM > 0.0)) {
         throw InputError("ray set: focus distance " + std::to_string(lens.focusDistanceM) + " m must be positive");
     }
-    const glm::vec4 retina = retinaBlock(grid);
+    const glm::vec4 retina = retinaSlopes(grid);
     const auto samples = static_cast<std::uint32_t>(lens.samplesPerPixel);
     const float pupilRadiusM = static_cast<float>(0.5e-3 * lens.pupilDiameterMm);
     const glm::mat2 focus(static_cast<float>(1.0 / lens.focusDistanceM));

@@ -19,6 +19,10 @@ struct RetinaGrid {
     double fovDeg = 40.0;     // horizontal field of view
 };
 
+// EyeBlock.retina for the grid (eye_layout.h): the chief-ray slope step per pixel along image x
+// and y (y negative: image y runs down), then the slope of the top-left pixel's centre.
+glm::vec4 retinaSlopes(const RetinaGrid& grid);
+
 // One chief ray per pixel through the lens centre O (the pinhole view), row by row from the
 // top-left pixel. Origins at O, unit directions, t in (0, +inf).
 std::vector<gpu::Ray> makePinholeRays(const RetinaGrid& grid);
