@@ -25,7 +25,8 @@ int medianLevels(std::size_t n, std::size_t maxLeaf) {
 }
 
 struct Bin {
-    Aabb box;
+    Aabb box;         // union of the triangles' boxes
+    Aabb centroidBox; // union of their centroids
     std::uint32_t count = 0;
 };
 
@@ -33,12 +34,13 @@ struct Task {
     std::uint32_t node;
     std::uint32_t begin;
     std::uint32_t end;
-    int depth; // depth of `node` in the flat tree (the root is 1)
+    int depth;        // depth of `node` in the flat tree (the root is 1)
+    Aabb centroidBox; // bounds of the centroids of triangles [begin, end)
 };
 
 struct Split {
     int axis = -1;
-    int bin = 0;  // triangles in bins [0, bin) go left
+    int bin = 0; // triangles in bins [0, bin) go left
     float cost = 0.0f;
 };
 
@@ -54,15 +56,18 @@ BinaryTree buildBinnedSah(std::span<const Aabb> boxes, const BuilderSettings& se
     const std::size_t n = boxes.size();
     if (n == 0) return tree;
     const int bins = settings.sahBins;
+    const auto binCount = static_cast<std::size_t>(bins);
     const auto maxLeaf = static_cast<std::size_t>(settings.maxLeafTriangles);
     const float ct = settings.traversalCost;
     const float ci = settings.intersectionCost;
 
     std::vector<glm::vec3> centroids(n);
     Aabb rootBox;
+    Aabb rootCentroids;
     for (std::size_t i = 0; i < n; ++i) {
         centroids[i] = boxes[i].centroid();
         rootBox.grow(boxes[i]);
+        rootCentroids.grow(centroids[i]);
     }
     std::vector<std::uint32_t>& order = tree.primitiveOrder;
     order.resize(n);
@@ -71,43 +76,49 @@ BinaryTree buildBinnedSah(std::span<const Aabb> boxes, const BuilderSettings& se
     tree.nodes.reserve(2 * n / std::max<std::size_t>(1, maxLeaf / 2) + 1);
     tree.nodes.push_back(BinaryNode{rootBox, 0, 0, 0, 0});
 
-    std::vector<Bin> binData(static_cast<std::size_t>(bins));
-    std::vector<float> rightArea(static_cast<std::size_t>(bins));
-    std::vector<std::uint32_t> rightCount(static_cast<std::size_t>(bins));
-    std::vector<Task> tasks{{0u, 0u, static_cast<std::uint32_t>(n), 1}};
+    // Bins of all three axes, filled in one pass over a node's triangles.
+    std::vector<Bin> binData(3 * binCount);
+    std::vector<float> rightArea(binCount);
+    std::vector<std::uint32_t> rightCount(binCount);
+    std::vector<Task> tasks{{0u, 0u, static_cast<std::uint32_t>(n), 1, rootCentroids}};
 
     while (!tasks.empty()) {
         const Task task = tasks.back();
         tasks.pop_back();
         const std::uint32_t count = task.end - task.begin;
         const Aabb nodeBox = tree.nodes[task.node].box;
-
-        Aabb centroidBox;
-        for (std::uint32_t i = task.begin; i < task.end; ++i) centroidBox.grow(centroids[order[i]]);
+        const Aabb& centroidBox = task.centroidBox;
+        const glm::vec3 lo = centroidBox.min;
+        const glm::vec3 extent = centroidBox.extent();
+        glm::vec3 scale(0.0f);
+        for (int a = 0; a < 3; ++a) scale[a] = extent[a] > 0.0f ? static_cast<float>(bins) / extent[a] : 0.0f;
 
         // Find the SAH-best bin boundary over the three axes.
         Split best;
         const float nodeArea = nodeBox.area();
         const float invArea = nodeArea > 0.0f ? 1.0f / nodeArea : 0.0f;
         if (count > 1) {
-            for (int axis = 0; axis < 3; ++axis) {
-                const float lo = centroidBox.min[axis];
-                const float extent = centroidBox.max[axis] - lo;
-                if (!(extent > 0.0f)) continue;
-                const float scale = static_cast<float>(bins) / extent;
-                std::fill(binData.begin(), binData.end(), Bin{});
-                for (std::uint32_t i = task.begin; i < task.end; ++i) {
-                    const std::uint32_t p = order[i];
-                    Bin& b = binData[static_cast<std::size_t>(binOf(centroids[p][axis], lo, scale, bins))];
+            std::fill(binData.begin(), binData.end(), Bin{});
+            for (std::uint32_t i = task.begin; i < task.end; ++i) {
+                const std::uint32_t p = order[i];
+                const glm::vec3& c = centroids[p];
+                for (int a = 0; a < 3; ++a) {
+                    Bin& b = binData[static_cast<std::size_t>(a) * binCount +
+                                     static_cast<std::size_t>(binOf(c[a], lo[a], scale[a], bins))];
                     b.box.grow(boxes[p]);
+                    b.centroidBox.grow(c);
                     ++b.count;
                 }
+            }
+            for (int axis = 0; axis < 3; ++axis) {
+                if (!(extent[axis] > 0.0f)) continue;
+                const Bin* axisBins = &binData[static_cast<std::size_t>(axis) * binCount];
                 // Right-to-left sweep: area and count of bins [k, bins).
                 Aabb acc;
                 std::uint32_t accCount = 0;
                 for (int k = bins - 1; k >= 1; --k) {
-                    acc.grow(binData[static_cast<std::size_t>(k)].box);
-                    accCount += binData[static_cast<std::size_t>(k)].count;
+                    acc.grow(axisBins[k].box);
+                    accCount += axisBins[k].count;
                     rightArea[static_cast<std::size_t>(k)] = acc.area();
                     rightCount[static_cast<std::size_t>(k)] = accCount;
                 }
@@ -115,12 +126,13 @@ BinaryTree buildBinnedSah(std::span<const Aabb> boxes, const BuilderSettings& se
                 Aabb left;
                 std::uint32_t leftCount = 0;
                 for (int k = 1; k < bins; ++k) {
-                    left.grow(binData[static_cast<std::size_t>(k - 1)].box);
-                    leftCount += binData[static_cast<std::size_t>(k - 1)].count;
+                    left.grow(axisBins[k - 1].box);
+                    leftCount += axisBins[k - 1].count;
                     const std::uint32_t rc = rightCount[static_cast<std::size_t>(k)];
                     if (leftCount == 0 || rc == 0) continue;
-                    const float cost = ct + ci * (left.area() * static_cast<float>(leftCount) +
-                                                  rightArea[static_cast<std::size_t>(k)] * static_cast<float>(rc)) *
+                    const float cost = ct + ci *
+                                                (left.area() * static_cast<float>(leftCount) +
+                                                 rightArea[static_cast<std::size_t>(k)] * static_cast<float>(rc)) *
                                                 invArea;
                     if (best.axis < 0 || cost < best.cost) best = {axis, k, cost};
                 }
@@ -136,40 +148,56 @@ BinaryTree buildBinnedSah(std::span<const Aabb> boxes, const BuilderSettings& se
             continue;
         }
 
-        // Partition by the SAH split; fall back to the object median where there is no usable
-        // SAH split (all centroids equal) or where it would exceed the depth limit.
+        // Partition by the SAH split (child boxes come from the bins); fall back to the object
+        // median where there is no usable SAH split (all centroids equal) or where it would
+        // exceed the depth limit.
         std::uint32_t mid = task.begin;
+        Aabb childBox[2];
+        Aabb childCentroids[2];
         if (best.axis >= 0) {
             const int axis = best.axis;
-            const float lo = centroidBox.min[axis];
-            const float scale = static_cast<float>(bins) / (centroidBox.max[axis] - lo);
-            auto* first = order.data() + task.begin;
-            auto* split = std::partition(first, order.data() + task.end, [&](std::uint32_t p) {
-                return binOf(centroids[p][axis], lo, scale, bins) < best.bin;
-            });
-            mid = task.begin + static_cast<std::uint32_t>(split - first);
+            const Bin* axisBins = &binData[static_cast<std::size_t>(axis) * binCount];
+            std::uint32_t leftCount = 0;
+            for (int k = 0; k < bins; ++k) {
+                const int side = k < best.bin ? 0 : 1;
+                childBox[side].grow(axisBins[k].box);
+                childCentroids[side].grow(axisBins[k].centroidBox);
+                if (side == 0) leftCount += axisBins[k].count;
+            }
+            mid = task.begin + leftCount;
             const std::size_t larger = std::max(mid - task.begin, task.end - mid);
-            if (task.depth + medianLevels(larger, maxLeaf) > settings.maxDepth) mid = task.begin;
+            if (task.depth + medianLevels(larger, maxLeaf) > settings.maxDepth) {
+                mid = task.begin;
+            } else {
+                std::partition(order.begin() + task.begin, order.begin() + task.end, [&](std::uint32_t p) {
+                    return binOf(centroids[p][axis], lo[axis], scale[axis], bins) < best.bin;
+                });
+            }
         }
         if (mid == task.begin || mid == task.end) {
-            const glm::vec3 e = centroidBox.extent();
-            const int axis = (e.x >= e.y && e.x >= e.z) ? 0 : (e.y >= e.z ? 1 : 2);
+            const int axis = (extent.x >= extent.y && extent.x >= extent.z) ? 0 : (extent.y >= extent.z ? 1 : 2);
             mid = task.begin + count / 2;
             std::nth_element(order.begin() + task.begin, order.begin() + mid, order.begin() + task.end,
                              [&](std::uint32_t a, std::uint32_t b) { return centroids[a][axis] < centroids[b][axis]; });
+            for (int side = 0; side < 2; ++side) {
+                childBox[side] = Aabb{};
+                childCentroids[side] = Aabb{};
+                const std::uint32_t b = side == 0 ? task.begin : mid;
+                const std::uint32_t e = side == 0 ? mid : task.end;
+                for (std::uint32_t i = b; i < e; ++i) {
+                    childBox[side].grow(boxes[order[i]]);
+                    childCentroids[side].grow(centroids[order[i]]);
+                }
+            }
         }
 
-        Aabb leftBox;
-        Aabb rightBox;
-        for (std::uint32_t i = task.begin; i < mid; ++i) leftBox.grow(boxes[order[i]]);
-        for (std::uint32_t i = mid; i < task.end; ++i) rightBox.grow(boxes[order[i]]);
         const auto leftIndex = static_cast<std::uint32_t>(tree.nodes.size());
-        tree.nodes.push_back(BinaryNode{leftBox, 0, 0, 0, 0});
-        tree.nodes.push_back(BinaryNode{rightBox, 0, 0, 0, 0});
+        tree.nodes.push_back(BinaryNode{childBox[0], 0, 0, 0, 0});
+        tree.nodes.push_back(BinaryNode{childBox[1], 0, 0, 0, 0});
         tree.nodes[task.node].left = leftIndex;
         tree.nodes[task.node].right = leftIndex + 1;
-        tasks.push_back({leftIndex + 1, mid, task.end, task.depth + 1});
-        tasks.push_back({leftIndex, task.begin, mid, task.depth + 1});
+        tasks.push_back({leftIndex + 1, mid, task.end, task.depth + 1, childCentroids[1]});
+        tasks.push_back({leftIndex, task.begin, mid, task.depth + 1, childCentroids[0]});
     }
     return tree;
 }

@@ -11,7 +11,11 @@
 
 namespace eyesim::bvh {
 
-// All textures resized/padded into layers of one size; Material::uvTransform maps into a layer.
+// All textures in layers of one size (bvh/texture_pack.h): texture i is layer i, copied to the
+// layer origin (or resampled down when larger than the layer); Material::uvTransform maps into
+// it. Layers are stored bottom row first (OpenGL's texture origin), so uv (0, 0) is the image's
+// bottom-left corner; texels outside a texture's rectangle are transparent black. Empty
+// (0 × 0 × 0) when the scene has no textures.
 struct TextureArray {
     int width = 0;
     int height = 0;
@@ -23,7 +27,7 @@ struct BvhStats {
     std::size_t nodes = 0;
     std::size_t leaves = 0;
     int depth = 0;
-    double sahCost = 0.0;   // expected cost, traversal step = 1, triangle test = 1, relative to the root area
+    double sahCost = 0.0;   // expected cost, traversal step = 1, triangle test = 1, relative to the root area (bvh/bvh_stats.h)
     double buildMs = 0.0;
     std::size_t maxLeafTriangles = 0;
 };
