@@ -24,3 +24,10 @@ if(GLSLANG_VALIDATOR)
            COMMAND ${GLSLANG_VALIDATOR} -G -I${PROJECT_SOURCE_DIR}/glsl/shared
                    ${CMAKE_CURRENT_SOURCE_DIR}/eye_rays_check.comp)
 endif()
+
+# The same header run by the GL driver (llvmpipe) agrees with its C++ build.
+if(TARGET eyesim_gl)
+  add_executable(eye_gl_tests eye_rays_gl_test.cpp)
+  target_link_libraries(eye_gl_tests PRIVATE eyesim_eye eyesim_gl GTest::gtest_main eyesim_warnings)
+  gtest_discover_tests(eye_gl_tests PROPERTIES LABELS gl ENVIRONMENT LP_NUM_THREADS=2 DISCOVERY_TIMEOUT 60)
+endif()
