@@ -353,17 +353,18 @@ struct Importer {
                                                                      str(model.images.size()) + " images)");
         if (auto it = textureMap.find(source); it != textureMap.end()) return it->second;
         const tinygltf::Image& image = model.images[static_cast<std::size_t>(source)];
+        const std::string imagePlace = "images[" + str(source) + "]";
         Texture tex;
-        try {
-            if (!image.image.empty()) {
-                tex = io::readImageFromMemory(image.image, file + ": images[" + str(source) + "]", image.mimeType);
-            } else if (!image.uri.empty()) {
+        if (!image.image.empty()) {
+            tex = io::readImageFromMemory(image.image, file + ": " + imagePlace, image.mimeType); // the name carries the place
+        } else if (!image.uri.empty()) {
+            try {
                 tex = io::readImage(baseDir / percentDecode(image.uri));
-            } else {
-                fail("images[" + str(source) + "]", "has no data");
+            } catch (const InputError& e) {
+                fail(imagePlace, e.what());
             }
-        } catch (const InputError& e) {
-            throw InputError(file + ": images[" + str(source) + "]: " + e.what());
+        } else {
+            fail(imagePlace, "has no data");
         }
         if (scene.textures.size() >= kMaxTextures) fail(place, "more than " + str(kMaxTextures) + " textures");
         scene.textures.push_back(std::move(tex));
