@@ -54,7 +54,7 @@ std::string sizeLabel(double m) {
 // stopped, wrapping round) as fit in kLineWidthM.
 std::string fillLine(const builtin::Font& font, double xHeightM, const std::string& label,
                      const std::vector<std::string>& words, std::size_t& next) {
-    std::string line = label + " ";
+    std::string line = label;
     for (std::size_t added = 0; added < words.size(); ++added) {
         const std::string candidate = line + " " + words[next % words.size()];
         if (builtin::textAdvanceM(font, candidate, xHeightM) > kLineWidthM) {

@@ -2,14 +2,15 @@
 // hyperopia and presbyopia demonstrations and the paper's depth-of-field comparisons (Figs. 8–13).
 //
 // The eye stands at (0, 1.6, 0) looking down the street (−Z, horizontal); +X is the patient's
-// right. Distances are from the eye to each object's centre (a sign: its face centre):
+// right. Everything near is within the default 40° × 30° view (the phone's lower half below it).
+// Distances are from the eye to each object's centre (a sign: its face centre):
 //   0.35 m  a phone held low and to the right, its screen (Unlit, like a display) showing text of
 //           1.0 M (x-height 1.45 mm, 14′ there), facing the eye;
 //   0.5 m   a mirror sphere (radius 5 cm) on a post, low left;
-//   1 m     a glass sphere (Dielectric, IOR 1.5, radius 12 cm) on a post, low right;
+//   1 m     a glass sphere (Dielectric, IOR 1.5, radius 10 cm) on a post, low centre;
 //   2 m     a café sign on a post, left: "Cafe" x-height 40 mm, a detail line x-height 12 mm
 //           (about 20′);
-//   6 m     a street-name sign on a post just right of the line of sight: "Main Street" x-height
+//   6 m     a street-name sign on a post just left of the line of sight: "Main Street" x-height
 //           50 mm, a detail line x-height 30 mm (about 17′);
 //   30–100 m  buildings along both sides and across the end of the street.
 // A checker floor (0.5 m squares), a sky gradient, and a sun (directional light, elevation 40°,
@@ -45,18 +46,18 @@ glm::vec3 direction(float azimuthDeg, float elevationDeg) {
 
 double texelsPerMAt(double distanceM) { return kTexelsPerArcmin / (distanceM * std::tan(builtin::kRadPerArcmin)); }
 
-// A 2×2-square checker, 64 texels a side, sRGB.
-Texture makeChecker() {
+// A 2×2-square checker of width × height texels, sRGB.
+Texture makeChecker(int width, int height) {
     Texture t;
     t.name = "street checker";
-    t.width = 64;
-    t.height = 64;
-    t.rgba.resize(64 * 64 * 4);
-    for (int y = 0; y < 64; ++y) {
-        for (int x = 0; x < 64; ++x) {
-            const bool light = ((x / 32) + (y / 32)) % 2 == 0;
+    t.width = width;
+    t.height = height;
+    t.rgba.resize(static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 4);
+    for (int y = 0; y < height; ++y) {
+        for (int x = 0; x < width; ++x) {
+            const bool light = ((2 * x / width) + (2 * y / height)) % 2 == 0;
             const std::uint8_t v = light ? 200 : 70;
-            const std::size_t i = 4 * static_cast<std::size_t>(y * 64 + x);
+            const std::size_t i = 4 * (static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x));
             t.rgba[i] = v;
             t.rgba[i + 1] = v;
             t.rgba[i + 2] = v;
@@ -98,18 +99,6 @@ Scene makeStreetScene() {
     sun.intensity = 3.0f;
     scene.lights.push_back(sun);
 
-    // Ground: 400 m square, checker squares of 0.5 m (one texture repeat per metre).
-    scene.textures.push_back(makeChecker());
-    Material groundMaterial = builtin::diffuseMaterial("checker ground", glm::vec3(1.0f));
-    groundMaterial.texture = 0;
-    const int ground = builtin::addMaterial(scene, groundMaterial);
-    Mesh groundMesh = makePlane(400.0f, 400.0f,
-                                builtin::facingTransform({0.0f, 0.0f, -100.0f}, {0.0f, 1.0f, 0.0f}, {0.0f, 0.0f, -1.0f}));
-    for (glm::vec2& uv : groundMesh.uvs) {
-        uv *= 400.0f;
-    }
-    builtin::addMesh(scene, std::move(groundMesh), "ground", ground);
-
     // Text: the phone's screen and both signs share one atlas (texture 1).
     const builtin::Font font(builtin::kDejaVuSansPath);
     const double phoneM = 0.35;
@@ -128,6 +117,22 @@ Scene makeStreetScene() {
     builtin::TextAtlas atlas = builtin::buildTextAtlas(font, lines, "street text (DejaVu Sans)");
     scene.textures.push_back(std::move(atlas.texture));
     const int textTexture = static_cast<int>(scene.textures.size() - 1);
+
+    // Ground: 400 m square, checker squares of 0.5 m (one texture repeat per metre). The checker
+    // texture has the text atlas's size: the GPU packs all textures into layers of the largest
+    // size, so this costs no memory, and a texture filling its layer tiles and mipmaps cleanly
+    // (a small one padded into a corner would blend the padding into its coarser mip levels).
+    scene.textures.push_back(makeChecker(scene.textures[0].width, scene.textures[0].height));
+    Material groundMaterial = builtin::diffuseMaterial("checker ground", glm::vec3(1.0f));
+    groundMaterial.texture = static_cast<int>(scene.textures.size() - 1);
+    const int ground = builtin::addMaterial(scene, groundMaterial);
+    Mesh groundMesh = makePlane(400.0f, 400.0f,
+                                builtin::facingTransform({0.0f, 0.0f, -100.0f}, {0.0f, 1.0f, 0.0f}, {0.0f, 0.0f, -1.0f}));
+    for (glm::vec2& uv : groundMesh.uvs) {
+        uv *= 400.0f;
+    }
+    builtin::addMesh(scene, std::move(groundMesh), "ground", ground);
+
 
     const int screen = builtin::addMaterial(scene, builtin::unlitMaterial("phone screen", glm::vec3(0.9f)));
     Material screenTextMaterial = builtin::unlitMaterial("phone screen text", glm::vec3(0.9f));
@@ -152,7 +157,7 @@ Scene makeStreetScene() {
 
     // Phone: 70 × 145 × 8 mm, the screen 62 × 130 mm on its face, both facing the eye.
     {
-        const glm::vec3 screenCentre = eye + static_cast<float>(phoneM) * direction(10.0f, -22.0f);
+        const glm::vec3 screenCentre = eye + static_cast<float>(phoneM) * direction(13.0f, -12.0f);
         const glm::mat4 face = builtin::facingTransform(screenCentre, glm::normalize(eye - screenCentre));
         builtin::addMesh(scene, makeBox({0.070f, 0.145f, 0.008f}, face * glm::translate(glm::mat4(1.0f), {0.0f, 0.0f, -0.0045f})),
                          "phone body", phoneBody);
@@ -169,13 +174,13 @@ Scene makeStreetScene() {
     // Spheres on posts.
     {
         const float r = 0.05f;
-        const glm::vec3 c = eye + 0.5f * direction(-14.0f, -12.0f);
+        const glm::vec3 c = eye + 0.5f * direction(-12.0f, -8.0f);
         builtin::addMesh(scene, makeSphere(r, 48, 24, glm::translate(glm::mat4(1.0f), c)), "mirror sphere", mirrorMaterial);
         builtin::addMesh(scene, makePost(c.x, c.z, c.y - r, 0.006f), "mirror sphere post", metal);
     }
     {
-        const float r = 0.12f;
-        const glm::vec3 c = eye + 1.0f * direction(16.0f, -12.0f);
+        const float r = 0.10f;
+        const glm::vec3 c = eye + 1.0f * direction(0.0f, -9.0f);
         builtin::addMesh(scene, makeSphere(r, 64, 32, glm::translate(glm::mat4(1.0f), c)), "glass sphere", glassMaterial);
         builtin::addMesh(scene, makePost(c.x, c.z, c.y - r, 0.01f), "glass sphere post", metal);
     }
@@ -205,8 +210,8 @@ Scene makeStreetScene() {
         builtin::addMesh(scene, makePost(below.x, below.z, below.y, 0.02f), name + " post", metal);
     };
     const std::size_t signLines = phoneText.size();
-    addSign(2.0, -20.0f, -3.0f, 0.36f, 0.16f, signLines, "sign 2 m");
-    addSign(6.0, 6.0f, 0.0f, 0.80f, 0.32f, signLines + 2, "sign 6 m");
+    addSign(2.0, -15.0f, 1.0f, 0.36f, 0.16f, signLines, "sign 2 m");
+    addSign(6.0, -3.0f, 0.0f, 0.80f, 0.32f, signLines + 2, "sign 6 m");
 
     // Buildings 30–100 m away along both sides and across the end of the street.
     const Building buildings[] = {
