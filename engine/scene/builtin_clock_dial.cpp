@@ -14,6 +14,7 @@
 // Mesh names: "clock bar h3 a", "clock bar h3 b" (the two bars of hour 3), "clock numeral 3".
 #include <cmath>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <glm/gtc/matrix_transform.hpp>

@@ -15,6 +15,8 @@
 // a visible Unlit fixture quad between it and the ceiling. Whitted shading has no interreflection,
 // so an ambient term stands in for it.
 #include <array>
+#include <cstdint>
+#include <utility>
 
 #include <glm/glm.hpp>
 
@@ -51,7 +53,7 @@ constexpr std::array<Quad, 5> kTallBlock{{
 }};
 
 // Appends a quad (in mm) as two flat-shaded triangles (p0 p1 p2, p0 p2 p3) whose normals point
-// toward `towardMm` (walls: the box interior) or away from it (blocks: their own centre).
+// toward `referenceMm` (walls: the box interior) or away from it (blocks: their own centre).
 void appendQuad(Mesh& mesh, const Quad& q, const glm::vec3& referenceMm, bool facingReference) {
     const glm::vec2 uv[4] = {{0.0f, 0.0f}, {1.0f, 0.0f}, {1.0f, 1.0f}, {0.0f, 1.0f}};
     for (const std::array<int, 3> tri : {std::array<int, 3>{0, 1, 2}, std::array<int, 3>{0, 2, 3}}) {
