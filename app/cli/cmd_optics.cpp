@@ -13,6 +13,7 @@
 #include "app/cli/eye_flags.h"
 #include "eye/optics.h"
 #include "eye/prescription.h"
+#include "eye/validate.h"
 
 namespace eyesim::cli {
 namespace {
@@ -97,7 +98,7 @@ void printTable(const eye::EyeState& s) {
     if (s.model.correction.glasses || s.model.correction.addD != 0.0 || s.model.correction.contacts) {
         std::printf("Wearing:%s%s%s\n",
                     s.model.correction.glasses ? (" glasses " + eye::formatPrescription(*s.model.correction.glasses)).c_str() : "",
-                    s.model.correction.addD != 0.0 ? (" add +" + std::to_string(s.model.correction.addD).substr(0, 4) + " D").c_str() : "",
+                    s.model.correction.addD != 0.0 ? (" add +" + eye::formatNumber(s.model.correction.addD) + " D").c_str() : "",
                     s.model.correction.contacts ? (" contacts " + eye::formatPrescription(*s.model.correction.contacts)).c_str() : "");
     }
     std::printf("  amplitude of accommodation   %7.2f D\n", s.amplitudeD);

@@ -83,7 +83,11 @@ void readRefraction(const json& j, const std::string& path, EyeModel& eye) {
         p.axisDeg = normaliseAxisDeg(p.axisDeg);
         eye.refraction = p;
     }
-    if (const json* v = child(j, "vertex_mm")) eye.vertexDistanceM = 1e-3 * numberInRange(*v, path + ".vertex_mm", 0.0, 30.0, " mm");
+    if (const json* v = child(j, "vertex_mm")) {
+        eye.vertexDistanceM = 1e-3 * numberInRange(*v, path + ".vertex_mm", 0.0, 30.0, " mm");
+        // Spectacles sit where the refraction was measured, unless that was the cornea.
+        if (eye.vertexDistanceM > 0.0) eye.correction.vertexDistanceM = eye.vertexDistanceM;
+    }
 }
 
 void readCorrection(const json& j, const std::string& path, EyeModel& eye) {

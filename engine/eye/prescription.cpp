@@ -130,10 +130,12 @@ std::string formatPrescription(const Prescription& rx) {
         std::snprintf(buf, sizeof buf, "%+.2f DS", rx.sphereD);
         return buf;
     }
+    // Clinicians write a horizontal axis as 180, not 0.
+    const double axis = std::round(rx.axisDeg) == 0.0 ? 180.0 : rx.axisDeg;
     if (rx.sphereD == 0.0) {
-        std::snprintf(buf, sizeof buf, "pl %+.2f x %.0f", rx.cylinderD, rx.axisDeg);
+        std::snprintf(buf, sizeof buf, "pl %+.2f x %.0f", rx.cylinderD, axis);
     } else {
-        std::snprintf(buf, sizeof buf, "%+.2f %+.2f x %.0f", rx.sphereD, rx.cylinderD, rx.axisDeg);
+        std::snprintf(buf, sizeof buf, "%+.2f %+.2f x %.0f", rx.sphereD, rx.cylinderD, axis);
     }
     return buf;
 }

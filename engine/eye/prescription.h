@@ -37,7 +37,7 @@ inline constexpr double kMaxCylinderD = 15.0;
 void validatePrescription(const Prescription& rx, std::string_view sphereName, std::string_view cylinderName,
                           std::string_view axisName);
 
-// "-2.00 -1.00 x 90", "+1.25 DS", "plano".
+// "-2.00 -1.00 x 90", "+1.25 DS", "pl -0.75 x 180" (axis 0 written as 180), "plano".
 [[nodiscard]] std::string formatPrescription(const Prescription& rx);
 
 // Plus- ↔ minus-cylinder transposition: S' = S + C, C' = −C, θ' = θ ± 90 (same lens).

@@ -1,9 +1,11 @@
 // The patient file: the shipped example parses; errors name the JSON path, value and range.
+#include <cmath>
 #include <string>
 
 #include <gtest/gtest.h>
 
 #include "core/error.h"
+#include "eye/optics.h"
 #include "eye/patient.h"
 
 using namespace eyesim;
@@ -59,4 +61,26 @@ TEST(Patient, ErrorsNameThePath) {
     EXPECT_NE(errorOf("{not json").find("p.json: not valid JSON"), std::string::npos);
     EXPECT_NE(errorOf(R"({"OD": {"refraction": {"sphere": "x"}}, "OS": {}})").find("OD.refraction.sphere: expected a number"),
               std::string::npos);
+}
+
+TEST(Patient, MonovisionPerEye) {
+    // Presbyope (age 65, AA 0) with contacts: OD for distance, OS for near (+2.00 over the distance Rx).
+    const Patient p = parsePatient(R"({
+      "age_years": 65,
+      "OD": {"refraction": {"rx": "-3.00 DS", "vertex_mm": 0}, "correction": {"contacts": "-3.00 DS"}},
+      "OS": {"refraction": {"rx": "-3.00 DS", "vertex_mm": 0}, "correction": {"contacts": "-1.00 DS"}}
+    })", "mono.json");
+    const EyeState od = resolveEyeState(p.od, 6.0);
+    const EyeState os = resolveEyeState(p.os, 0.5);
+    EXPECT_DOUBLE_EQ(od.amplitudeD, 0.0);
+    EXPECT_NEAR(defocusAt(od, 1e9).sphericalD, 0.0, 1e-9); // OD sharp far
+    EXPECT_NEAR(defocusAt(os, 0.5).sphericalD, 0.0, 1e-9); // OS sharp at 50 cm
+    EXPECT_NEAR(std::abs(defocusAt(resolveEyeState(p.os, 6.0), 6.0).sphericalD), 2.0 - 1.0 / 6.0, 1e-9);
+}
+
+TEST(Patient, GlassesSitAtTheRefractionVertex) {
+    const Patient p = parsePatient(R"({"OD": {"refraction": {"rx": "-5 DS", "vertex_mm": 14},
+                                             "correction": {"glasses": "-5 DS"}}, "OS": {}})", "v.json");
+    EXPECT_DOUBLE_EQ(p.od.correction.vertexDistanceM, 0.014);
+    EXPECT_NEAR(defocusAt(resolveEyeState(p.od, 1e9), 1e9).sphericalD, 0.0, 1e-9);
 }

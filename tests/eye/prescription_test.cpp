@@ -57,7 +57,7 @@ TEST(Prescription, ParseErrorsShowWhereReadingStopped) {
 TEST(Prescription, FormatsRoundTrip) {
     EXPECT_EQ(formatPrescription(parsePrescription("-2.00 -1.00 x 90", "rx")), "-2.00 -1.00 x 90");
     EXPECT_EQ(formatPrescription(parsePrescription("+1.25", "rx")), "+1.25 DS");
-    EXPECT_EQ(formatPrescription(parsePrescription("pl -0.75 x 180", "rx")), "pl -0.75 x 0");
+    EXPECT_EQ(formatPrescription(parsePrescription("pl -0.75 x 180", "rx")), "pl -0.75 x 180");
     EXPECT_EQ(formatPrescription(Prescription{}), "plano");
 }
 
