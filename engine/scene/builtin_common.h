@@ -2,6 +2,7 @@
 // objects to face the eye, rectangular lights with a visible fixture, and an inward-facing room.
 #pragma once
 
+#include <numbers>
 #include <string>
 
 #include <glm/glm.hpp>
@@ -11,7 +12,7 @@
 namespace eyesim::scene::builtin {
 
 // Arcminutes to radians.
-inline constexpr double kRadPerArcmin = 3.14159265358979323846 / (180.0 * 60.0);
+inline constexpr double kRadPerArcmin = std::numbers::pi / (180.0 * 60.0);
 
 // Full height of a target that subtends `arcmin` at `distanceM`, centred on the line of sight:
 // 2·d·tan(α/2).
