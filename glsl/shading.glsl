@@ -9,6 +9,24 @@
 #include "bvh_traverse.glsl"
 #include "shared/eye_rays.h"
 
+// The scene's texture array viewed as plain RGBA8 (engine/render/renderer.cpp makes the view), so
+// texels at full resolution can be decoded with the exact IEC 61966-2-1 curve: drivers' sRGB
+// texture decode may approximate it (llvmpipe's is off by up to ~1e-3).
+#define ES_TEXTURE_UNIT_SCENE_UNORM 2
+layout(binding = ES_TEXTURE_UNIT_SCENE_UNORM) uniform sampler2DArray es_sceneTexturesUnorm;
+// The sRGB decode of each 8-bit code 0…255, computed in double precision on the CPU (GLSL pow
+// may be approximate too): entry i is in es_srgbTable[i / 4][i % 4].
+#define ES_BINDING_SRGB_TABLE 10
+layout(std140, binding = ES_BINDING_SRGB_TABLE) uniform EsSrgbTable {
+    vec4 es_srgbTable[64];
+};
+
+vec3 es_srgbDecode8(vec3 unorm) {
+    uvec3 code = uvec3(clamp(unorm, 0.0f, 1.0f) * 255.0f + 0.5f);
+    return vec3(es_srgbTable[code.x >> 2u][code.x & 3u], es_srgbTable[code.y >> 2u][code.y & 3u],
+                es_srgbTable[code.z >> 2u][code.z & 3u]);
+}
+
 // Pending rays of one pixel sample's ray tree, visited depth first: every level adds at most one
 // net entry (pop one, push reflection + refraction), so depth D needs D + 1 entries.
 #define ES_WHITTED_STACK 16
@@ -80,10 +98,30 @@ EsSurface es_surfaceAt(EsHit hit, vec3 origin, vec3 dir, float coneWidth) {
     return s;
 }
 
-// The material's albedo at the surface: diffuse colour times the (sRGB-decoded) texture.
+// Bilinear filtering in linear light at full resolution, wrapping like GL_REPEAT, with the exact
+// sRGB decode of each texel.
+vec3 es_textureExact(vec2 uv, uint layer) {
+    ivec2 size = textureSize(es_sceneTexturesUnorm, 0).xy;
+    vec2 texel = uv * vec2(size) - vec2(0.5f);
+    ivec2 i0 = ivec2(floor(texel));
+    vec2 f = texel - vec2(i0);
+    vec3 c[4];
+    for (int k = 0; k < 4; ++k) {
+        ivec2 i = (i0 + ivec2(k & 1, k >> 1)) % size;
+        i += ivec2(lessThan(i, ivec2(0))) * size;
+        c[k] = es_srgbDecode8(texelFetch(es_sceneTexturesUnorm, ivec3(i, int(layer)), 0).rgb);
+    }
+    return mix(mix(c[0], c[1], f.x), mix(c[2], c[3], f.x), f.y);
+}
+
+// The material's albedo at the surface: diffuse colour times the (sRGB-decoded) texture. Where the
+// footprint is about a texel or less (magnification, a picture seen 1:1: LOD below a quarter
+// level, as rounding leaves 1:1 views) the exact decode at full resolution; minified, the
+// hardware's trilinear filter over the mip chain.
 vec3 es_surfaceColour(Material m, EsSurface s, vec3 baseColour) {
     if (m.textureLayer == ES_NO_TEXTURE) return baseColour;
     vec2 uv = fract(s.uv) * m.uvTransform.xy + m.uvTransform.zw;
+    if (s.textureLod < 0.25f) return baseColour * es_textureExact(uv, m.textureLayer);
     return baseColour * textureLod(es_sceneTextures, vec3(uv, float(m.textureLayer)), s.textureLod).rgb;
 }
 

@@ -1,6 +1,7 @@
 #include "render/renderer.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -37,6 +38,36 @@ constexpr GLint kGBufferEyeOrigin = 1;
 constexpr GLuint kImageUnitAccumulation = 0;
 constexpr GLuint kImageUnitGBufferIds = 1;
 constexpr GLuint kTextureUnitColourSource = 1;
+constexpr GLuint kTextureUnitSceneUnorm = 2; // ES_TEXTURE_UNIT_SCENE_UNORM in shading.glsl
+constexpr GLuint kBindingSrgbTable = 10;      // ES_BINDING_SRGB_TABLE in shading.glsl (uniform buffer)
+
+// IEC 61966-2-1 decode of every 8-bit code, in double precision.
+std::array<float, 256> srgbDecodeTable() {
+    std::array<float, 256> table{};
+    for (int i = 0; i < 256; ++i) {
+        const double c = i / 255.0;
+        table[static_cast<std::size_t>(i)] =
+            static_cast<float>(c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4));
+    }
+    return table;
+}
+
+// A GL_RGBA8 view of the scene's SRGB8_ALPHA8 texture array (same texels, no decode), so the
+// trace pass can decode full-resolution texels exactly.
+gl::Texture makeUnormView(GLuint srgbArray) {
+    GLint levels = 0;
+    GLint layers = 0;
+    glGetTextureParameteriv(srgbArray, GL_TEXTURE_IMMUTABLE_LEVELS, &levels);
+    glGetTextureLevelParameteriv(srgbArray, 0, GL_TEXTURE_DEPTH, &layers);
+    GLuint id = 0;
+    glGenTextures(1, &id);
+    glTextureView(id, GL_TEXTURE_2D_ARRAY, srgbArray, GL_RGBA8, 0, static_cast<GLuint>(std::max(levels, 1)), 0,
+                  static_cast<GLuint>(std::max(layers, 1)));
+    gl::Texture view(id);
+    glTextureParameteri(view.id(), GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTextureParameteri(view.id(), GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    return view;
+}
 
 gpu::ColourBlock identityColourBlock() {
     gpu::ColourBlock b{};
@@ -79,6 +110,8 @@ std::uint8_t quantise8(float v) {
 struct Renderer::Gl {
     GpuSceneBuffers scene;
     std::size_t triangles = 0;
+    gl::Texture sceneUnorm;     // RGBA8 view of the scene's texture array
+    gl::Buffer srgbTable;       // 256 floats, std140 vec4[64]
     gl::Buffer eyeBuffer;
     gl::Buffer colourBuffer;
     gl::Texture accumulation;   // View::Eye, RGBA32F (Σ w·L, Σ w)
@@ -118,6 +151,9 @@ Renderer::Renderer(const bvh::GpuScene& scene, const scene::EyePose& pose, const
     settings_.raysPerDispatch = std::max(settings_.raysPerDispatch, 1LL);
 
     gl_ = std::make_unique<Gl>(scene, sceneName);
+    gl_->sceneUnorm = makeUnormView(gl_->scene.textureArray());
+    const std::array<float, 256> table = srgbDecodeTable();
+    gl_->srgbTable = gl::makeBuffer(sizeof(table), table.data());
     const int w = settings_.widthPx;
     const int h = settings_.heightPx;
     gl_->eyeBuffer = gl::makeBuffer(sizeof(gpu::EyeBlock), &eye_);
@@ -278,6 +314,8 @@ void Renderer::renderFrame(const ProgressCallback& progress) {
     const glm::mat4 pose = eyeToWorld(pose_);
     glProgramUniformMatrix4fv(program, kTraceEyeToWorld, 1, GL_FALSE, glm::value_ptr(pose));
     gl_->scene.bind();
+    glBindTextureUnit(kTextureUnitSceneUnorm, gl_->sceneUnorm.id());
+    glBindBufferBase(GL_UNIFORM_BUFFER, kBindingSrgbTable, gl_->srgbTable.id());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, ES_BINDING_EYE, gl_->eyeBuffer.id());
     glBindImageTexture(kImageUnitGBufferIds, gl_->gIds.id(), 0, GL_FALSE, 0, GL_READ_ONLY, GL_RG32UI);
 
@@ -302,6 +340,8 @@ void Renderer::renderPinhole() {
     const glm::mat4 pose = eyeToWorld(pose_);
     glProgramUniformMatrix4fv(program, kTraceEyeToWorld, 1, GL_FALSE, glm::value_ptr(pose));
     gl_->scene.bind();
+    glBindTextureUnit(kTextureUnitSceneUnorm, gl_->sceneUnorm.id());
+    glBindBufferBase(GL_UNIFORM_BUFFER, kBindingSrgbTable, gl_->srgbTable.id());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, ES_BINDING_EYE, gl_->eyeBuffer.id());
     glBindImageTexture(kImageUnitGBufferIds, gl_->gIds.id(), 0, GL_FALSE, 0, GL_READ_ONLY, GL_RG32UI);
     int done = 0;
