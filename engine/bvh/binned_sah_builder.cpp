@@ -5,8 +5,13 @@
 // is compared with the cost of a leaf, Ci · N. Leaves never exceed maxLeafTriangles; where the
 // SAH split would make the tree deeper than maxDepth allows, the node falls back to an object
 // median split, which bounds the remaining depth by log2(N / maxLeafTriangles).
+// Large subtrees (≥ kParallelTriangles) are built on extra std::threads, one per spare hardware
+// thread; the tree is the same for any thread count.
 #include <algorithm>
+#include <exception>
+#include <memory>
 #include <numeric>
+#include <thread>
 #include <vector>
 
 #include "bvh/builder.h"
@@ -49,44 +54,99 @@ int binOf(float c, float lo, float scale, int bins) {
     return std::clamp(b, 0, bins - 1);
 }
 
-} // namespace
+struct Inputs {
+    std::span<const Aabb> boxes;
+    const std::vector<glm::vec3>& centroids;
+    const BuilderSettings& settings;
+};
 
-BinaryTree buildBinnedSah(std::span<const Aabb> boxes, const BuilderSettings& settings) {
-    BinaryTree tree;
-    const std::size_t n = boxes.size();
-    if (n == 0) return tree;
+constexpr std::uint32_t kParallelTriangles = 50000;
+
+struct Spawner;
+
+// Builds the subtree of `root` (whose node is nodes[root.node]) over order[root.begin, root.end).
+void buildSubtree(const Inputs& in, std::vector<std::uint32_t>& order, std::vector<BinaryNode>& nodes, const Task& root,
+                  Spawner* spawner);
+
+// Hands large right subtrees to extra threads. Each builds into its own node array over its own
+// (disjoint) range of `order`; merge() grafts them into the main tree afterwards.
+struct Spawner {
+    struct Job {
+        std::uint32_t parentNode; // the placeholder node in the main tree
+        std::vector<BinaryNode> nodes;
+        std::exception_ptr error;
+        std::thread thread;
+    };
+    std::size_t maxJobs;
+    std::vector<std::unique_ptr<Job>> jobs;
+
+    bool trySpawn(const Inputs& in, std::vector<std::uint32_t>& order, const Task& task, const Aabb& box) {
+        if (jobs.size() >= maxJobs || task.end - task.begin < kParallelTriangles) return false;
+        auto job = std::make_unique<Job>();
+        job->parentNode = task.node;
+        job->nodes.push_back(BinaryNode{box, 0, 0, 0, 0});
+        Job* j = job.get();
+        const Task local{0u, task.begin, task.end, task.depth, task.centroidBox};
+        j->thread = std::thread([&in, &order, j, local] {
+            try {
+                buildSubtree(in, order, j->nodes, local, nullptr);
+            } catch (...) {
+                j->error = std::current_exception();
+            }
+        });
+        jobs.push_back(std::move(job));
+        return true;
+    }
+
+    void joinAll() {
+        for (auto& j : jobs)
+            if (j->thread.joinable()) j->thread.join();
+    }
+
+    void merge(std::vector<BinaryNode>& nodes) {
+        joinAll();
+        for (auto& j : jobs)
+            if (j->error) std::rethrow_exception(j->error);
+        for (auto& j : jobs) {
+            // Subtree node 0 becomes the placeholder; node k ≥ 1 is appended at offset + k − 1.
+            const auto offset = static_cast<std::uint32_t>(nodes.size());
+            auto map = [&](std::uint32_t k) { return k == 0 ? j->parentNode : offset + k - 1; };
+            for (BinaryNode& b : j->nodes) {
+                if (!b.isLeaf()) {
+                    b.left = map(b.left);
+                    b.right = map(b.right);
+                }
+            }
+            nodes[j->parentNode] = j->nodes[0];
+            nodes.insert(nodes.end(), j->nodes.begin() + 1, j->nodes.end());
+        }
+    }
+
+    ~Spawner() { joinAll(); }
+};
+
+void buildSubtree(const Inputs& in, std::vector<std::uint32_t>& order, std::vector<BinaryNode>& nodes, const Task& root,
+                  Spawner* spawner) {
+    const std::span<const Aabb> boxes = in.boxes;
+    const std::vector<glm::vec3>& centroids = in.centroids;
+    const BuilderSettings& settings = in.settings;
     const int bins = settings.sahBins;
     const auto binCount = static_cast<std::size_t>(bins);
     const auto maxLeaf = static_cast<std::size_t>(settings.maxLeafTriangles);
     const float ct = settings.traversalCost;
     const float ci = settings.intersectionCost;
 
-    std::vector<glm::vec3> centroids(n);
-    Aabb rootBox;
-    Aabb rootCentroids;
-    for (std::size_t i = 0; i < n; ++i) {
-        centroids[i] = boxes[i].centroid();
-        rootBox.grow(boxes[i]);
-        rootCentroids.grow(centroids[i]);
-    }
-    std::vector<std::uint32_t>& order = tree.primitiveOrder;
-    order.resize(n);
-    std::iota(order.begin(), order.end(), 0u);
-
-    tree.nodes.reserve(2 * n / std::max<std::size_t>(1, maxLeaf / 2) + 1);
-    tree.nodes.push_back(BinaryNode{rootBox, 0, 0, 0, 0});
-
     // Bins of all three axes, filled in one pass over a node's triangles.
     std::vector<Bin> binData(3 * binCount);
     std::vector<float> rightArea(binCount);
     std::vector<std::uint32_t> rightCount(binCount);
-    std::vector<Task> tasks{{0u, 0u, static_cast<std::uint32_t>(n), 1, rootCentroids}};
+    std::vector<Task> tasks{root};
 
     while (!tasks.empty()) {
         const Task task = tasks.back();
         tasks.pop_back();
         const std::uint32_t count = task.end - task.begin;
-        const Aabb nodeBox = tree.nodes[task.node].box;
+        const Aabb nodeBox = nodes[task.node].box;
         const Aabb& centroidBox = task.centroidBox;
         const glm::vec3 lo = centroidBox.min;
         const glm::vec3 extent = centroidBox.extent();
@@ -142,7 +202,7 @@ BinaryTree buildBinnedSah(std::span<const Aabb> boxes, const BuilderSettings& se
         const float leafCost = ci * static_cast<float>(count);
         const bool fitsLeaf = count <= maxLeaf;
         if (count == 1 || (fitsLeaf && (best.axis < 0 || leafCost <= best.cost))) {
-            BinaryNode& leaf = tree.nodes[task.node];
+            BinaryNode& leaf = nodes[task.node];
             leaf.first = task.begin;
             leaf.count = count;
             continue;
@@ -191,14 +251,43 @@ BinaryTree buildBinnedSah(std::span<const Aabb> boxes, const BuilderSettings& se
             }
         }
 
-        const auto leftIndex = static_cast<std::uint32_t>(tree.nodes.size());
-        tree.nodes.push_back(BinaryNode{childBox[0], 0, 0, 0, 0});
-        tree.nodes.push_back(BinaryNode{childBox[1], 0, 0, 0, 0});
-        tree.nodes[task.node].left = leftIndex;
-        tree.nodes[task.node].right = leftIndex + 1;
-        tasks.push_back({leftIndex + 1, mid, task.end, task.depth + 1, childCentroids[1]});
+        const auto leftIndex = static_cast<std::uint32_t>(nodes.size());
+        nodes.push_back(BinaryNode{childBox[0], 0, 0, 0, 0});
+        nodes.push_back(BinaryNode{childBox[1], 0, 0, 0, 0});
+        nodes[task.node].left = leftIndex;
+        nodes[task.node].right = leftIndex + 1;
+        const Task right{leftIndex + 1, mid, task.end, task.depth + 1, childCentroids[1]};
+        if (!(spawner && spawner->trySpawn(in, order, right, childBox[1]))) tasks.push_back(right);
         tasks.push_back({leftIndex, task.begin, mid, task.depth + 1, childCentroids[0]});
     }
+}
+
+} // namespace
+
+BinaryTree buildBinnedSah(std::span<const Aabb> boxes, const BuilderSettings& settings) {
+    BinaryTree tree;
+    const std::size_t n = boxes.size();
+    if (n == 0) return tree;
+    std::vector<glm::vec3> centroids(n);
+    Aabb rootBox;
+    Aabb rootCentroids;
+    for (std::size_t i = 0; i < n; ++i) {
+        centroids[i] = boxes[i].centroid();
+        rootBox.grow(boxes[i]);
+        rootCentroids.grow(centroids[i]);
+    }
+    std::vector<std::uint32_t>& order = tree.primitiveOrder;
+    order.resize(n);
+    std::iota(order.begin(), order.end(), 0u);
+    tree.nodes.reserve(2 * n / std::max<std::size_t>(1, static_cast<std::size_t>(settings.maxLeafTriangles) / 2) + 1);
+    tree.nodes.push_back(BinaryNode{rootBox, 0, 0, 0, 0});
+
+    const Inputs in{boxes, centroids, settings};
+    const unsigned threads = settings.threads > 0 ? static_cast<unsigned>(settings.threads)
+                                                  : std::max(1u, std::thread::hardware_concurrency());
+    Spawner spawner{threads - 1, {}};
+    buildSubtree(in, order, tree.nodes, Task{0u, 0u, static_cast<std::uint32_t>(n), 1, rootCentroids}, &spawner);
+    spawner.merge(tree.nodes);
     return tree;
 }
 

@@ -17,11 +17,26 @@ inline constexpr int kMaxTextureDimension = 16384;                  // per scene
 inline constexpr int kMaxRectLightSamples = 1024;
 
 struct BuildOptions {
-    // Builder choice, measured with bench/bvh_build_bench.cpp (2 shared cores, Release,
-    // procedural sphere-cloud scenes; SAH cost as in bvh_stats.h, build ms median of the runs):
-    //   see the table in docs/bvh.md. The binned SAH is within a few per cent of Embree's
-    //   full-sweep SAH cost and is the faster of the two, so it is the default.
-    BvhBuilder builder = BvhBuilder::BinnedSah;
+    // Builder choice, measured with bench/bvh_build_bench.cpp in one run (Release, the shared
+    // 2-core dev machine at load ≈ 13, so ±20 %; medians of 3; sphere clouds over a floor;
+    // CPU = process CPU time of all threads; Ct = Ci = 1, leaves ≤ 8):
+    //   triangles  builder          build CPU ms  SAH cost  CPU-trace Mrays/s (65k pinhole rays)
+    //   8,978      binned-sah             5.7      4.088      15.9–16.1
+    //              embree (rtcBuildBVH)   5.7      4.092      10.4–16.7
+    //              median-split           1.5     19.57        3.4
+    //   96,002     binned-sah            80        7.157       5.5
+    //              embree                60–66     7.160       5.6–7.7
+    //              median-split          22       25.23        3.1
+    //   980,002    binned-sah          1441       12.509       3.5
+    //              embree               807–888   12.506       2.9–3.4
+    //              median-split         288       37.85        1.4
+    //   reference: Embree's own scene BVH (rtcNewScene + rtcCommitScene), build CPU ms:
+    //   medium 2.4 / 29 / 776, high (spatial splits) 17 / 153 / 1456.
+    // The two SAH builders give the same tree quality (SAH within 0.1 %, trace speed within the
+    // noise); Embree builds large scenes 1.2–1.8× faster, and its output is deterministic
+    // (tests/bvh Builders.AreDeterministic), so it is the default. RTC_BUILD_QUALITY_HIGH gives
+    // the identical tree without a split callback (one slot per triangle), so medium it is.
+    BvhBuilder builder = BvhBuilder::EmbreeMedium;
     BuilderSettings settings{};
     // Texture array layers: the largest scene texture, each side clamped to this many texels;
     // smaller textures sit at the layer origin (Material::uvTransform scales into them), larger

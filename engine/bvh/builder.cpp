@@ -34,6 +34,8 @@ FlatBvh buildBvh(std::span<const Aabb> boxes, BvhBuilder builder, const BuilderS
     if (settings.maxDepth < 8 || settings.maxDepth >= ES_BVH_STACK_SIZE)
         throw InputError("BVH maxDepth: " + std::to_string(settings.maxDepth) + " is outside 8–" +
                          std::to_string(ES_BVH_STACK_SIZE - 1));
+    if (settings.threads < 0 || settings.threads > 256)
+        throw InputError("BVH threads: " + std::to_string(settings.threads) + " is outside 0–256");
     switch (builder) {
     case BvhBuilder::BinnedSah: return flattenBinaryTree(buildBinnedSah(boxes, settings));
     case BvhBuilder::EmbreeHigh: return flattenBinaryTree(buildEmbree(boxes, settings, true));

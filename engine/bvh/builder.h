@@ -29,6 +29,7 @@ struct BuilderSettings {
     float traversalCost = 1.0f;    // SAH cost of one node visit (tests both children's boxes)
     float intersectionCost = 1.0f; // SAH cost of one ray/triangle test
     int maxDepth = ES_BVH_STACK_SIZE - 1; // flat tree depth limit (validated: < ES_BVH_STACK_SIZE)
+    int threads = 0;               // binned SAH: threads for large subtrees; 0 = hardware threads. Same tree for any value
 };
 
 // Our binned SAH (Wald 2007, "On fast construction of SAH-based bounding volume hierarchies").

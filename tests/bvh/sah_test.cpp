@@ -1,4 +1,6 @@
 // SAH cost: the definition on hand-checkable trees, and the SAH builders beat the median split.
+#include <cstring>
+
 #include <gtest/gtest.h>
 
 #include "bvh/build.h"
@@ -71,6 +73,61 @@ TEST(SahCost, LeafSizeLimitHoldsEvenForIdenticalTriangles) {
     const GpuScene s = buildGpuScene(test::sceneWithMeshes({m}), o);
     EXPECT_LE(s.stats.maxLeafTriangles, 4u);
     EXPECT_GE(s.stats.leaves, 25u);
+}
+
+} // namespace
+} // namespace eyesim::bvh
+
+namespace eyesim::bvh {
+namespace {
+
+TEST(BinnedSah, ParallelBuildGivesTheSameTreeAsOneThread) {
+    // 120,000 triangles: large enough that subtrees go to extra threads.
+    std::vector<Aabb> boxes;
+    const scene::Mesh soup = test::triangleSoup(120000, 0.01f, 71);
+    for (std::size_t t = 0; t < soup.indices.size(); t += 3) {
+        Aabb b;
+        for (int k = 0; k < 3; ++k) b.grow(soup.positions[soup.indices[t + static_cast<std::size_t>(k)]]);
+        boxes.push_back(b);
+    }
+    BuilderSettings one;
+    one.threads = 1;
+    BuilderSettings four;
+    four.threads = 4;
+    const FlatBvh a = buildBvh(boxes, BvhBuilder::BinnedSah, one);
+    const FlatBvh b = buildBvh(boxes, BvhBuilder::BinnedSah, four);
+    ASSERT_EQ(a.nodes.size(), b.nodes.size());
+    EXPECT_EQ(a.triangleOrder, b.triangleOrder);
+    EXPECT_EQ(0, std::memcmp(a.nodes.data(), b.nodes.data(), a.nodes.size() * sizeof(gpu::BvhNode)));
+    EXPECT_DOUBLE_EQ(measureBvh(a.nodes).sahCost, measureBvh(b.nodes).sahCost);
+}
+
+} // namespace
+} // namespace eyesim::bvh
+
+namespace eyesim::bvh {
+namespace {
+
+// Identical input → identical flat arrays, for every builder (renders must be reproducible, and
+// Embree's builder runs on several TBB threads).
+TEST(Builders, AreDeterministic) {
+    std::vector<Aabb> boxes;
+    const scene::Mesh soup = test::triangleSoup(150000, 0.01f, 72);
+    for (std::size_t t = 0; t < soup.indices.size(); t += 3) {
+        Aabb b;
+        for (int k = 0; k < 3; ++k) b.grow(soup.positions[soup.indices[t + static_cast<std::size_t>(k)]]);
+        boxes.push_back(b);
+    }
+    for (BvhBuilder builder : {BvhBuilder::BinnedSah, BvhBuilder::EmbreeMedium, BvhBuilder::EmbreeHigh}) {
+        const FlatBvh first = buildBvh(boxes, builder, BuilderSettings{});
+        for (int run = 0; run < 3; ++run) {
+            const FlatBvh again = buildBvh(boxes, builder, BuilderSettings{});
+            ASSERT_EQ(first.nodes.size(), again.nodes.size()) << builderName(builder);
+            EXPECT_EQ(first.triangleOrder, again.triangleOrder) << builderName(builder);
+            EXPECT_EQ(0, std::memcmp(first.nodes.data(), again.nodes.data(), first.nodes.size() * sizeof(gpu::BvhNode)))
+                << builderName(builder);
+        }
+    }
 }
 
 } // namespace
