@@ -23,6 +23,37 @@
 
 #include "scene_buffers.glsl"
 
+// Nodes and triangle vertices are fetched through RGBA32F buffer-texture views of their SSBOs
+// (GpuSceneBuffers binds them): one vec4 texel fetch per 16 bytes. Measured on llvmpipe (see
+// docs/performance.md) this is 1.4× faster than std430 buffer loads, which llvmpipe runs as one
+// scalar load per lane and component. textureSize() bounds every index, like .length() would.
+layout(binding = ES_TEXTURE_UNIT_BVH_NODES) uniform samplerBuffer es_nodeTexels;
+layout(binding = ES_TEXTURE_UNIT_TRI_VERTS) uniform samplerBuffer es_triVertTexels;
+
+uint es_nodeCount() {
+    return uint(textureSize(es_nodeTexels)) / 4u;
+}
+
+uint es_triangleCount() {
+    return uint(textureSize(es_triVertTexels)) / 3u;
+}
+
+BvhNode es_fetchNode(uint index) {
+    int base = int(index) * 4;
+    vec4 a = texelFetch(es_nodeTexels, base);
+    vec4 b = texelFetch(es_nodeTexels, base + 1);
+    vec4 c = texelFetch(es_nodeTexels, base + 2);
+    vec4 d = texelFetch(es_nodeTexels, base + 3);
+    return BvhNode(a.xyz, floatBitsToUint(a.w), b.xyz, floatBitsToUint(b.w), c.xyz, floatBitsToUint(c.w), d.xyz,
+                   floatBitsToUint(d.w));
+}
+
+TriVerts es_fetchTriangle(uint index) {
+    int base = int(index) * 3;
+    return TriVerts(texelFetch(es_triVertTexels, base), texelFetch(es_triVertTexels, base + 1),
+                    texelFetch(es_triVertTexels, base + 2));
+}
+
 struct EsHit {
     float t;       // ray parameter of the hit (tMax on a miss)
     uint triangle; // leaf-order triangle index (ES_INVALID_INDEX on a miss)
@@ -92,73 +123,77 @@ uvec2 es_leafRange(uint first, uint count, uint triCount) {
     return uvec2(begin, begin + min(count, triCount - begin));
 }
 
+// Closest hit. While-while traversal (Aila & Laine 2009, "Understanding the Efficiency of Ray
+// Traversal on GPUs"): the inner loop descends until the ray has found a leaf it must test, then
+// all leaf triangles of that node are intersected in one merged loop. Lanes of a SIMD group thus
+// run the costly triangle loop together instead of each node visit paying for it; measured
+// 2.2× faster than testing leaves inside the node loop (docs/performance.md).
 EsHit es_traceClosestRange(vec3 origin, vec3 dir, float tMin, float tMax) {
     EsHit best = EsHit(tMax, ES_INVALID_INDEX, 0.0f, 0.0f, false);
-    uint nodeCount = uint(es_nodes.length());
-    uint triCount = uint(es_triVerts.length());
+    uint nodeCount = es_nodeCount();
+    uint triCount = es_triangleCount();
     if (nodeCount == 0u || !(tMin < tMax)) return best;
     EsRay ray = es_makeRay(origin, dir);
 
-    // Stack of nodes still to visit with the distance at which the ray enters them, so a node
-    // behind the closest hit found since it was pushed is dropped when popped.
+    // Nodes still to visit with the distance at which the ray enters them, so a node behind the
+    // closest hit found since it was pushed is dropped when popped.
     uint stackNode[ES_BVH_STACK_SIZE];
     float stackEnter[ES_BVH_STACK_SIZE];
     int stackSize = 0;
     uint node = 0u;
-    uint work = 0u;
-    while (work < ES_BVH_MAX_ITERATIONS) {
-        work += 1u;
-        BvhNode n = es_nodes[node];
-        vec2 left = es_slab(ray, n.leftMin, n.leftMax, tMin, best.t);
-        vec2 right = es_slab(ray, n.rightMin, n.rightMax, tMin, best.t);
-        bool enterLeft = left.x <= left.y;
-        bool enterRight = right.x <= right.y;
-
-        // Leaf children: test their triangles now (the boxes were just tested).
-        for (int side = 0; side < 2; ++side) {
-            bool isLeft = side == 0;
-            uint count = isLeft ? n.leftCount : n.rightCount;
-            if (count == 0u || !(isLeft ? enterLeft : enterRight)) continue;
-            uvec2 range = es_leafRange(isLeft ? n.left : n.right, count, triCount);
-            work += range.y - range.x;
-            for (uint i = range.x; i < range.y; ++i) {
-                TriVerts tri = es_triVerts[i];
-                vec3 tuv = es_intersectTriangle(ray, tri.v0.xyz, tri.v1.xyz, tri.v2.xyz);
-                if (tuv.x > tMin && tuv.x < best.t) {
-                    best = EsHit(tuv.x, i, tuv.y, tuv.z, true);
+    uint work = 0u; // node visits plus triangle tests, capped at ES_BVH_MAX_ITERATIONS
+    bool done = false;
+    while (!done && work < ES_BVH_MAX_ITERATIONS) {
+        // Descend until a hit leaf is pending (or nothing is left).
+        uvec2 leafA = uvec2(0u);
+        uvec2 leafB = uvec2(0u);
+        while (work < ES_BVH_MAX_ITERATIONS) {
+            work += 1u;
+            BvhNode n = es_fetchNode(node);
+            vec2 left = es_slab(ray, n.leftMin, n.leftMax, tMin, best.t);
+            vec2 right = es_slab(ray, n.rightMin, n.rightMax, tMin, best.t);
+            bool hitLeft = left.x <= left.y;
+            bool hitRight = right.x <= right.y;
+            if (hitLeft && n.leftCount > 0u) leafA = es_leafRange(n.left, n.leftCount, triCount);
+            if (hitRight && n.rightCount > 0u) leafB = es_leafRange(n.right, n.rightCount, triCount);
+            bool enterLeft = hitLeft && n.leftCount == 0u && n.left < nodeCount;
+            bool enterRight = hitRight && n.rightCount == 0u && n.right < nodeCount;
+            if (enterLeft && enterRight) {
+                // Both: the nearer next, the farther pushed (dropped if the stack is full).
+                bool leftFirst = left.x <= right.x;
+                node = leftFirst ? n.left : n.right;
+                if (stackSize < ES_BVH_STACK_SIZE) {
+                    stackNode[stackSize] = leftFirst ? n.right : n.left;
+                    stackEnter[stackSize] = leftFirst ? right.x : left.x;
+                    stackSize += 1;
+                }
+            } else if (enterLeft || enterRight) {
+                node = enterLeft ? n.left : n.right;
+            } else {
+                // Neither: pop the next node the ray can still reach in front of the closest hit.
+                done = true;
+                while (stackSize > 0) {
+                    stackSize -= 1;
+                    if (stackEnter[stackSize] <= best.t) {
+                        node = stackNode[stackSize];
+                        done = false;
+                        break;
+                    }
                 }
             }
+            if (done || leafA.y > leafA.x || leafB.y > leafB.x) break;
         }
 
-        // Interior children: descend into the nearer, push the farther.
-        enterLeft = enterLeft && n.leftCount == 0u && n.left < nodeCount && left.x <= best.t;
-        enterRight = enterRight && n.rightCount == 0u && n.right < nodeCount && right.x <= best.t;
-        if (enterLeft && enterRight) {
-            bool leftFirst = left.x <= right.x;
-            node = leftFirst ? n.left : n.right;
-            if (stackSize < ES_BVH_STACK_SIZE) {
-                stackNode[stackSize] = leftFirst ? n.right : n.left;
-                stackEnter[stackSize] = leftFirst ? right.x : left.x;
-                stackSize += 1;
-            }
-            continue;
+        // Intersect the pending leaves' triangles, both ranges in one loop.
+        uint countA = leafA.y - leafA.x;
+        uint total = countA + (leafB.y - leafB.x);
+        work += total;
+        for (uint k = 0u; k < total; ++k) {
+            uint i = (k < countA) ? leafA.x + k : leafB.x + (k - countA);
+            TriVerts tri = es_fetchTriangle(i);
+            vec3 tuv = es_intersectTriangle(ray, tri.v0.xyz, tri.v1.xyz, tri.v2.xyz);
+            if (tuv.x > tMin && tuv.x < best.t) best = EsHit(tuv.x, i, tuv.y, tuv.z, true);
         }
-        if (enterLeft || enterRight) {
-            node = enterLeft ? n.left : n.right;
-            continue;
-        }
-
-        // Neither: pop the next node the ray can still reach in front of the closest hit.
-        bool popped = false;
-        while (stackSize > 0) {
-            stackSize -= 1;
-            if (stackEnter[stackSize] <= best.t) {
-                node = stackNode[stackSize];
-                popped = true;
-                break;
-            }
-        }
-        if (!popped) break;
     }
     return best;
 }
@@ -167,9 +202,10 @@ EsHit es_traceClosest(vec3 origin, vec3 dir, float tMax) {
     return es_traceClosestRange(origin, dir, 0.0f, tMax);
 }
 
+// Any hit: the same while-while loop without ordering, ending at the first triangle hit.
 bool es_traceAnyRange(vec3 origin, vec3 dir, float tMin, float tMax) {
-    uint nodeCount = uint(es_nodes.length());
-    uint triCount = uint(es_triVerts.length());
+    uint nodeCount = es_nodeCount();
+    uint triCount = es_triangleCount();
     if (nodeCount == 0u || !(tMin < tMax)) return false;
     EsRay ray = es_makeRay(origin, dir);
 
@@ -177,44 +213,47 @@ bool es_traceAnyRange(vec3 origin, vec3 dir, float tMin, float tMax) {
     int stackSize = 0;
     uint node = 0u;
     uint work = 0u;
-    while (work < ES_BVH_MAX_ITERATIONS) {
-        work += 1u;
-        BvhNode n = es_nodes[node];
-        vec2 left = es_slab(ray, n.leftMin, n.leftMax, tMin, tMax);
-        vec2 right = es_slab(ray, n.rightMin, n.rightMax, tMin, tMax);
-        bool enterLeft = left.x <= left.y;
-        bool enterRight = right.x <= right.y;
-
-        for (int side = 0; side < 2; ++side) {
-            bool isLeft = side == 0;
-            uint count = isLeft ? n.leftCount : n.rightCount;
-            if (count == 0u || !(isLeft ? enterLeft : enterRight)) continue;
-            uvec2 range = es_leafRange(isLeft ? n.left : n.right, count, triCount);
-            work += range.y - range.x;
-            for (uint i = range.x; i < range.y; ++i) {
-                TriVerts tri = es_triVerts[i];
-                float t = es_intersectTriangle(ray, tri.v0.xyz, tri.v1.xyz, tri.v2.xyz).x;
-                if (t > tMin && t < tMax) return true;
+    bool done = false;
+    while (!done && work < ES_BVH_MAX_ITERATIONS) {
+        uvec2 leafA = uvec2(0u);
+        uvec2 leafB = uvec2(0u);
+        while (work < ES_BVH_MAX_ITERATIONS) {
+            work += 1u;
+            BvhNode n = es_fetchNode(node);
+            vec2 left = es_slab(ray, n.leftMin, n.leftMax, tMin, tMax);
+            vec2 right = es_slab(ray, n.rightMin, n.rightMax, tMin, tMax);
+            bool hitLeft = left.x <= left.y;
+            bool hitRight = right.x <= right.y;
+            if (hitLeft && n.leftCount > 0u) leafA = es_leafRange(n.left, n.leftCount, triCount);
+            if (hitRight && n.rightCount > 0u) leafB = es_leafRange(n.right, n.rightCount, triCount);
+            bool enterLeft = hitLeft && n.leftCount == 0u && n.left < nodeCount;
+            bool enterRight = hitRight && n.rightCount == 0u && n.right < nodeCount;
+            if (enterLeft && enterRight) {
+                node = n.left;
+                if (stackSize < ES_BVH_STACK_SIZE) {
+                    stackNode[stackSize] = n.right;
+                    stackSize += 1;
+                }
+            } else if (enterLeft || enterRight) {
+                node = enterLeft ? n.left : n.right;
+            } else if (stackSize > 0) {
+                stackSize -= 1;
+                node = stackNode[stackSize];
+            } else {
+                done = true;
             }
+            if (done || leafA.y > leafA.x || leafB.y > leafB.x) break;
         }
 
-        enterLeft = enterLeft && n.leftCount == 0u && n.left < nodeCount;
-        enterRight = enterRight && n.rightCount == 0u && n.right < nodeCount;
-        if (enterLeft && enterRight) {
-            node = n.left;
-            if (stackSize < ES_BVH_STACK_SIZE) {
-                stackNode[stackSize] = n.right;
-                stackSize += 1;
-            }
-            continue;
+        uint countA = leafA.y - leafA.x;
+        uint total = countA + (leafB.y - leafB.x);
+        work += total;
+        for (uint k = 0u; k < total; ++k) {
+            uint i = (k < countA) ? leafA.x + k : leafB.x + (k - countA);
+            TriVerts tri = es_fetchTriangle(i);
+            float t = es_intersectTriangle(ray, tri.v0.xyz, tri.v1.xyz, tri.v2.xyz).x;
+            if (t > tMin && t < tMax) return true;
         }
-        if (enterLeft || enterRight) {
-            node = enterLeft ? n.left : n.right;
-            continue;
-        }
-        if (stackSize == 0) break;
-        stackSize -= 1;
-        node = stackNode[stackSize];
     }
     return false;
 }

@@ -75,6 +75,24 @@ gl::Texture uploadTextures(const bvh::TextureArray& textures, std::string_view s
     return texture;
 }
 
+// `buffer` (of `elements` std430 structs, `texelsPerElement` vec4s each) viewed as an RGBA32F
+// buffer texture, so traversal can fetch a node or a triangle in whole vec4s.
+gl::Texture texelView(const gl::Buffer& buffer, std::size_t elements, std::size_t texelsPerElement,
+                      std::string_view sceneName, std::string_view bufferName) {
+    const long long texels = static_cast<long long>(elements * texelsPerElement);
+    const long long maxTexels = glInteger(GL_MAX_TEXTURE_BUFFER_SIZE);
+    if (texels > maxTexels) {
+        throw InputError(std::string(sceneName) + ": the " + std::string(bufferName) + " buffer needs " +
+                         std::to_string(texels) + " RGBA32F texels, over this GL's GL_MAX_TEXTURE_BUFFER_SIZE of " +
+                         std::to_string(maxTexels));
+    }
+    gl::Texture texture = gl::makeTexture(GL_TEXTURE_BUFFER);
+    // An empty attribute's buffer is gl::makeBuffer's 16-byte placeholder: one texel, which is
+    // less than one element, so the shader counts zero elements.
+    glTextureBufferRange(texture.id(), GL_RGBA32F, buffer.id(), 0, static_cast<GLsizeiptr>(std::max(texels, 1LL) * 16));
+    return texture;
+}
+
 } // namespace
 
 GpuSceneBuffers::GpuSceneBuffers(const bvh::GpuScene& scene, std::string_view sceneName, long long maxBufferBytes) {
@@ -97,6 +115,8 @@ GpuSceneBuffers::GpuSceneBuffers(const bvh::GpuScene& scene, std::string_view sc
     const std::vector<gpu::SceneGlobals> globals = {scene.globals};
     globals_ = uploadArray(globals, total);
     textures_ = uploadTextures(scene.textures, sceneName, total);
+    nodeTexels_ = texelView(nodes_, scene.nodes.size(), sizeof(gpu::BvhNode) / 16, sceneName, "bvh_nodes");
+    triVertTexels_ = texelView(triVerts_, scene.triVerts.size(), sizeof(gpu::TriVerts) / 16, sceneName, "tri_verts");
     nodeCount_ = scene.nodes.size();
     triangleCount_ = scene.triVerts.size();
     materialCount_ = scene.materials.size();
@@ -116,6 +136,8 @@ void GpuSceneBuffers::bind() const {
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, ES_BINDING_LIGHTS, lights_.id());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, ES_BINDING_SCENE_GLOBALS, globals_.id());
     glBindTextureUnit(ES_TEXTURE_UNIT_SCENE, textures_.id());
+    glBindTextureUnit(ES_TEXTURE_UNIT_BVH_NODES, nodeTexels_.id());
+    glBindTextureUnit(ES_TEXTURE_UNIT_TRI_VERTS, triVertTexels_.id());
 }
 
 } // namespace eyesim::render

@@ -31,8 +31,9 @@ RayCaster::RayCaster(const RayCasterSettings& settings) : settings_(settings) {
     std::size_t perDispatch = std::min(std::max<std::size_t>(settings_.raysPerDispatch, 1), maxRays);
     perDispatch = std::max(kRayAlignment, perDispatch / kRayAlignment * kRayAlignment);
     raysPerDispatch_ = perDispatch;
-    program_ = gl::buildProgram({{GL_COMPUTE_SHADER, "raycast.comp"}},
-                                {{"ES_RAYCAST_LOCAL_SIZE", std::to_string(settings_.localSize)}});
+    gl::Defines defines = settings_.defines;
+    defines.emplace_back("ES_RAYCAST_LOCAL_SIZE", std::to_string(settings_.localSize));
+    program_ = gl::buildProgram({{GL_COMPUTE_SHADER, "raycast.comp"}}, defines);
 }
 
 void RayCaster::setRays(std::span<const gpu::Ray> rays) {

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "gl/objects.h"
+#include "gl/shader.h"
 #include "glsl/shared/ray_layout.h"
 #include "render/gpu_scene_buffers.h"
 
@@ -24,6 +25,7 @@ struct RayCasterSettings {
     int localSize = 64;                       // workgroup width (ES_RAYCAST_LOCAL_SIZE), 1–1024
     std::size_t raysPerDispatch = 1u << 20;   // rays per dispatch (rounded down to a multiple of 256, at
                                               // least 256, at most what one shader storage block holds)
+    gl::Defines defines;                      // extra #defines for raycast.comp (measuring variants)
 };
 
 class RayCaster {

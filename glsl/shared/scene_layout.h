@@ -18,6 +18,11 @@
 
 // Texture unit of the scene's texture array (sampler2DArray, sRGB texels).
 #define ES_TEXTURE_UNIT_SCENE 0
+// Texture units at which the BVH node and triangle vertex buffers are also bound as RGBA32F
+// buffer textures (samplerBuffer; the same buffer objects, 4 and 3 texels per element): the
+// traversal's fetch path (glsl/bvh_traverse.glsl).
+#define ES_TEXTURE_UNIT_BVH_NODES 4
+#define ES_TEXTURE_UNIT_TRI_VERTS 5
 
 // Traversal bounds: a fixed stack and an iteration cap, so bad data gives a miss, never a hang.
 #define ES_BVH_STACK_SIZE 64

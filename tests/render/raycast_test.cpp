@@ -171,7 +171,11 @@ TEST_P(RaycastAgreement, LensRayBundlesAgreeWithEmbree) {
     const std::vector<gpu::Ray> rays = eyeToWorld(makeLensRays({48, 48, 40.0}, {}), source.eye);
     const std::vector<bvh::Ray> cpuRays = toCpuRays(rays);
     const GpuSceneBuffers buffers(scene, GetParam().name);
-    RayCaster caster({16, 4096}); // narrow workgroups, several dispatches: the offsets must add up
+    // Narrow workgroups and several dispatches: the per-chunk buffer ranges must add up.
+    RayCasterSettings narrow;
+    narrow.localSize = 16;
+    narrow.raysPerDispatch = 4096;
+    RayCaster caster(narrow);
     const std::vector<bvh::Hit> gpu = toCpuHits(caster.castClosest(buffers, rays));
     const bvh::EmbreeReference embree(scene);
     const std::vector<bvh::Hit> reference = embree.intersect(cpuRays, bvh::EmbreeMode::Packet16Coherent, 2);
@@ -210,8 +214,15 @@ protected:
     std::vector<gpu::RayHit> cast(const std::vector<gpu::BvhNode>& nodes, const std::vector<gpu::TriVerts>& tris) {
         nodes_ = gl::makeBuffer(nodes.size() * sizeof(gpu::BvhNode), nodes.data(), 0);
         tris_ = gl::makeBuffer(tris.size() * sizeof(gpu::TriVerts), tris.empty() ? nullptr : tris.data(), 0);
+        // Traversal fetches through RGBA32F buffer-texture views of the two buffers.
+        nodeTexels_ = gl::makeTexture(GL_TEXTURE_BUFFER);
+        glTextureBuffer(nodeTexels_.id(), GL_RGBA32F, nodes_.id());
+        triTexels_ = gl::makeTexture(GL_TEXTURE_BUFFER);
+        glTextureBuffer(triTexels_.id(), GL_RGBA32F, tris_.id());
         glBindBufferBase(GL_SHADER_STORAGE_BUFFER, ES_BINDING_BVH_NODES, nodes_.id());
         glBindBufferBase(GL_SHADER_STORAGE_BUFFER, ES_BINDING_TRI_VERTS, tris_.id());
+        glBindTextureUnit(ES_TEXTURE_UNIT_BVH_NODES, nodeTexels_.id());
+        glBindTextureUnit(ES_TEXTURE_UNIT_TRI_VERTS, triTexels_.id());
         const std::vector<gpu::Ray> rays = {
             {glm::vec3(-0.3f, -0.3f, 5.0f), 0.0f, glm::vec3(0.0f, 0.0f, -1.0f), kInfinity},
             {glm::vec3(-0.5f, -0.6f, 5.0f), 0.0f, glm::vec3(0.0f, 0.05f, -1.0f), kInfinity},
@@ -223,6 +234,8 @@ protected:
     std::unique_ptr<RayCaster> caster_;
     gl::Buffer nodes_;
     gl::Buffer tris_;
+    gl::Texture nodeTexels_;
+    gl::Texture triTexels_;
     double seconds_ = 0.0;
 };
 
