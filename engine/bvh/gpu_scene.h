@@ -14,7 +14,8 @@ namespace eyesim::bvh {
 // All textures in layers of one size (bvh/texture_pack.h): texture i is layer i, copied to the
 // layer origin (or resampled down when larger than the layer); Material::uvTransform maps into
 // it. Layers are stored bottom row first (OpenGL's texture origin), so uv (0, 0) is the image's
-// bottom-left corner; texels outside a texture's rectangle are transparent black. Empty
+// bottom-left corner; texels outside a texture's rectangle repeat it
+// periodically (so mip levels never blend in padding). Empty
 // (0 × 0 × 0) when the scene has no textures.
 struct TextureArray {
     int width = 0;

@@ -81,6 +81,13 @@ PackedTextures packTextures(const std::vector<scene::Texture>& textures, int max
             std::memcpy(layer + static_cast<std::size_t>(h - 1 - y) * static_cast<std::size_t>(layerW) * 4,
                         pixels + static_cast<std::size_t>(y) * rowBytes, rowBytes);
         }
+        // The rest of the layer repeats the texture (as fract(uv) does), so the coarser mip levels
+        // of a small texture average its own texels rather than black padding.
+        for (int y = 0; y < layerH; ++y) {
+            std::uint8_t* row = layer + static_cast<std::size_t>(y) * static_cast<std::size_t>(layerW) * 4;
+            if (y >= h) std::memcpy(row, layer + static_cast<std::size_t>(y % h) * static_cast<std::size_t>(layerW) * 4, rowBytes);
+            for (int x = w; x < layerW; ++x) std::memcpy(row + static_cast<std::size_t>(x) * 4, row + static_cast<std::size_t>(x % w) * 4, 4);
+        }
         packed.uvTransforms.emplace_back(static_cast<float>(w) / static_cast<float>(layerW),
                                          static_cast<float>(h) / static_cast<float>(layerH), 0.0f, 0.0f);
     }

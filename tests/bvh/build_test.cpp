@@ -207,15 +207,21 @@ TEST(Build, TexturesShareOneLayerSizeWithUvScaleAndGlRowOrder) {
     EXPECT_EQ(g.materials[0].uvTransform, glm::vec4(0.5f, 0.25f, 0.0f, 0.0f));
     EXPECT_EQ(g.materials[1].uvTransform, glm::vec4(1.0f, 1.0f, 0.0f, 0.0f));
     EXPECT_EQ(g.materials[1].textureLayer, 1u);
-    // Layer row 0 is the image's bottom row (blue), row 1 its top row (red); the rest is empty.
+    // Layer row 0 is the image's bottom row (blue), row 1 its top row (red); the rest of the layer
+    // repeats the texture, so mip levels of the small texture average blue and red only.
     auto texel = [&](int layer, int x, int y) {
         return &g.textures.rgba[((static_cast<std::size_t>(layer) * 8 + static_cast<std::size_t>(y)) * 8 +
                                  static_cast<std::size_t>(x)) * 4];
     };
     EXPECT_EQ(texel(0, 0, 0)[2], 255);
     EXPECT_EQ(texel(0, 3, 1)[0], 255);
-    EXPECT_EQ(texel(0, 4, 0)[3], 0);
-    EXPECT_EQ(texel(0, 0, 2)[3], 0);
+    for (int y = 0; y < 8; ++y)
+        for (int x = 0; x < 8; ++x) {
+            const bool blueRow = y % 2 == 0;
+            EXPECT_EQ(texel(0, x, y)[0], blueRow ? 0 : 255) << x << "," << y;
+            EXPECT_EQ(texel(0, x, y)[2], blueRow ? 255 : 0) << x << "," << y;
+            EXPECT_EQ(texel(0, x, y)[3], 255) << x << "," << y;
+        }
     EXPECT_EQ(texel(1, 7, 7)[0], 128);
 }
 
