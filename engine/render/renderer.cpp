@@ -378,7 +378,7 @@ std::vector<float> Renderer::readRadiance(View view) {
     return rgba;
 }
 
-void Renderer::runColourPass(View view) {
+void Renderer::colourPass(View view) {
     const GLuint source = view == View::Eye ? gl_->accumulation.id() : gl_->pinhole.id();
     glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT);
     glBindFramebuffer(GL_FRAMEBUFFER, gl_->colourFbo.id());
@@ -397,7 +397,7 @@ void Renderer::runColourPass(View view) {
 }
 
 std::vector<float> Renderer::readColourPass(View view) {
-    runColourPass(view);
+    colourPass(view);
     const std::size_t count = static_cast<std::size_t>(settings_.widthPx) * settings_.heightPx * 4;
     std::vector<float> rgba(count);
     glMemoryBarrier(GL_TEXTURE_UPDATE_BARRIER_BIT);

@@ -112,7 +112,9 @@ public:
     // picking. Throws std::out_of_range outside the image.
     [[nodiscard]] GBufferTexel gbufferAt(int x, int y);
 
-    // The GL texture of the last colour pass (RGBA32F), for the studio to draw.
+    // Runs the colour pass into colourTexture() without reading it back (the studio draws it).
+    void colourPass(View view = View::Eye);
+    // The GL texture of the last colour pass (RGBA32F, row 0 = the image's top row).
     [[nodiscard]] unsigned colourTexture() const;
 
 private:
@@ -120,7 +122,6 @@ private:
     void rasteriseGBuffer();
     void dispatchTrace(unsigned accumulationTexture, unsigned sampleBegin, unsigned sampleEnd,
                        const ProgressCallback& progress, int& done, int total);
-    void runColourPass(View view);
 
     RendererSettings settings_;
     scene::EyePose pose_;

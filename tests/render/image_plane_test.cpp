@@ -96,6 +96,41 @@ TEST(ImagePlane, EmmetropeFocusedOnThePictureReproducesIt) {
     EXPECT_LT(psnrDb(plane.renderer->readDisplay8(), picture), 30.0);
 }
 
+// The paper's pattern takes its centre ray's primary hit from the G-buffer (SPEC §3); focused on the
+// plane it must reproduce the picture just the same, and the G-buffer knows the plane's distance.
+TEST(ImagePlane, PaperPatternAndGBufferAgreeWithThePicture) {
+    const int w = 48;
+    const int h = 32;
+    std::vector<std::uint8_t> picture(static_cast<std::size_t>(w) * h * 4);
+    for (std::size_t i = 0; i < picture.size(); ++i)
+        picture[i] = i % 4 == 3 ? 255 : static_cast<std::uint8_t>((i * 37 + (i / 4 / w) * 11) & 255);
+    ImagePlane plane = renderImagePlane(picture, w, h, 3.0);
+    const eye::EyeState state = eye::resolveEyeState(eyeModel(0.0, 0.0, 0.0, 40.0, 3.0), kDistanceM);
+    eye::SamplingSettings paper;
+    paper.sampler = eye::PupilSampler::Paper;
+    paper.rings = 4;
+    paper.diameters = 3;
+    plane.renderer->setEye(eye::packEyeBlock(state, retinaGrid(w, h, kTexelM / kDistanceM), paper, 0, 0));
+    plane.renderer->renderFrame();
+    EXPECT_GE(psnrDb(plane.renderer->readDisplay8(), picture), 40.0);
+    // The sharp pinhole reference shows it too.
+    plane.renderer->renderPinhole();
+    EXPECT_GE(psnrDb(plane.renderer->readDisplay8(render::View::Pinhole), picture), 40.0);
+
+    // Depth under a pixel: the distance from O along the chief ray, Z / cos θ.
+    const int col = 5;
+    const int row = 29;
+    const render::GBufferTexel texel = plane.renderer->gbufferAt(col, row);
+    ASSERT_TRUE(texel.hit);
+    const double sx = (col + 0.5 - 0.5 * w) * kTexelM / kDistanceM;
+    const double sy = (0.5 * h - 0.5 - row) * kTexelM / kDistanceM;
+    EXPECT_NEAR(texel.distanceM, kDistanceM * std::sqrt(1.0 + sx * sx + sy * sy), 1e-4);
+    EXPECT_NEAR(texel.normal.z, 1.0f, 1e-5f);
+    // u grows to the right and v upwards on the picture (UV (0,0) at its bottom-left).
+    EXPECT_NEAR(texel.uv.x, (col + 0.5) / w, 1e-4);
+    EXPECT_NEAR(texel.uv.y, 1.0 - (row + 0.5) / h, 1e-4);
+}
+
 // Four 16 × 16 patches, sRGB8: the reference document's inputs.
 constexpr std::uint8_t kPatches[4][3] = {{200, 100, 50}, {50, 100, 200}, {255, 0, 0}, {128, 128, 128}};
 
