@@ -69,6 +69,8 @@ struct EsRay {
     vec3 dir;
     vec3 invDir;
     vec3 originInvDir;
+    ivec3 axes;  // watertight test: kx, ky, kz (kz = the dominant axis of dir)
+    vec3 shear;  // Sx = d[kx]/d[kz], Sy = d[ky]/d[kz], Sz = 1/d[kz]
 };
 
 // Robust slab bound (Ize 2013, "Robust BVH Ray Traversal"): the far distance is scaled up by
@@ -85,7 +87,17 @@ EsRay es_makeRay(vec3 origin, vec3 dir) {
         }
     }
     vec3 invDir = 1.0f / safeDir;
-    return EsRay(origin, dir, invDir, origin * invDir);
+    vec3 a = abs(dir);
+    int kz = a.x > a.y ? (a.x > a.z ? 0 : 2) : (a.y > a.z ? 1 : 2);
+    int kx = (kz + 1) % 3;
+    int ky = (kx + 1) % 3;
+    if (dir[kz] < 0.0f) {
+        int swap = kx; // keep the winding, so the sign of det tells the face
+        kx = ky;
+        ky = swap;
+    }
+    vec3 shear = vec3(dir[kx] / dir[kz], dir[ky] / dir[kz], 1.0f / dir[kz]);
+    return EsRay(origin, dir, invDir, origin * invDir, ivec3(kx, ky, kz), shear);
 }
 
 // Entry and exit distance of the ray through box [bmin, bmax] clipped to [tMin, tMax]; the box is
@@ -100,21 +112,36 @@ vec2 es_slab(EsRay ray, vec3 bmin, vec3 bmax, float tMin, float tMax) {
     return vec2(enter, leave);
 }
 
-// Möller & Trumbore 1997 ray–triangle test, two-sided. Returns (t, u, v); t is +inf on a miss
-// (parallel ray, outside the triangle) so the caller's range test rejects it.
+// Watertight ray–triangle test (Woop, Benthin & Wald 2013, JCGT 2(1)), two-sided, the same
+// arithmetic as the CPU traversal (bvh/traverse.cpp) without its double-precision fallback for
+// edge functions that are exactly zero. Vertices are moved to the ray origin and sheared so the
+// ray runs along +z; `precise` keeps the compiler from contracting the edge functions into fmas,
+// so two triangles sharing an edge compute it identically and no ray slips between them.
+// Returns (t, u, v) with hit point (1 − u − v)·v0 + u·v1 + v·v2; t is +inf on a miss.
+// Measured against Möller–Trumbore: no slower on llvmpipe, and the 4 grazing-edge disagreements
+// with Embree in 262,144 pinhole rays of the 1M-triangle scene drop to 0 (docs/performance.md).
 vec3 es_intersectTriangle(EsRay ray, vec3 v0, vec3 v1, vec3 v2) {
-    vec3 e1 = v1 - v0;
-    vec3 e2 = v2 - v0;
-    vec3 p = cross(ray.dir, e2);
-    float det = dot(e1, p);
-    vec3 s = ray.origin - v0;
-    vec3 q = cross(s, e1);
+    vec3 A = v0 - ray.origin;
+    vec3 B = v1 - ray.origin;
+    vec3 C = v2 - ray.origin;
+    int kx = ray.axes.x;
+    int ky = ray.axes.y;
+    int kz = ray.axes.z;
+    precise float ax = A[kx] - ray.shear.x * A[kz];
+    precise float ay = A[ky] - ray.shear.y * A[kz];
+    precise float bx = B[kx] - ray.shear.x * B[kz];
+    precise float by = B[ky] - ray.shear.y * B[kz];
+    precise float cx = C[kx] - ray.shear.x * C[kz];
+    precise float cy = C[ky] - ray.shear.y * C[kz];
+    precise float U = cx * by - cy * bx;
+    precise float V = ax * cy - ay * cx;
+    precise float W = bx * ay - by * ax;
+    bool outside = (U < 0.0f || V < 0.0f || W < 0.0f) && (U > 0.0f || V > 0.0f || W > 0.0f);
+    precise float det = U + V + W;
+    precise float T = U * (ray.shear.z * A[kz]) + V * (ray.shear.z * B[kz]) + W * (ray.shear.z * C[kz]);
     float invDet = 1.0f / det;
-    float u = dot(s, p) * invDet;
-    float v = dot(ray.dir, q) * invDet;
-    float t = dot(e2, q) * invDet;
-    bool inside = det != 0.0f && u >= 0.0f && v >= 0.0f && u + v <= 1.0f;
-    return vec3(inside ? t : uintBitsToFloat(0x7F800000u), u, v);
+    bool inside = !outside && det != 0.0f;
+    return vec3(inside ? T * invDet : uintBitsToFloat(0x7F800000u), V * invDet, W * invDet);
 }
 
 // The triangle range [first, first + count) clipped to the triangles actually bound.

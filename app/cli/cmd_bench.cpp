@@ -17,9 +17,11 @@
 namespace eyesim::cli {
 namespace {
 
-nlohmann::json comparisonJson(const bvh::HitComparison& c) {
-    return {{"rays", c.rays}, {"agree", c.agree}, {"hit_miss", c.hitMiss}, {"differ", c.differ},
-            {"within_spec", c.withinSpec()}};
+// hit_miss includes the grazing-edge hit/hit disagreements (render::gradeAgreement), also given alone.
+nlohmann::json comparisonJson(const bvh::HitComparison& c, std::size_t grazing) {
+    return {{"rays", c.rays},           {"agree", c.agree},
+            {"hit_miss", c.hitMiss},    {"grazing_edge", grazing},
+            {"differ", c.differ},       {"within_spec", c.withinSpec()}};
 }
 
 double ratio(double a, double b) {
@@ -39,8 +41,8 @@ nlohmann::json reportJson(const render::TraceBenchReport& report, const gl::Cont
                          {"ratio_vs_embree1", ratio(c.mraysPerS, c.embree1MraysPerS)},
                          {"ratio_vs_embree16c", ratio(c.mraysPerS, c.embree16cMraysPerS)},
                          {"gl_hits", c.glHits},
-                         {"agreement_vs_embree1", comparisonJson(c.vsEmbree1)},
-                         {"agreement_vs_embree16c", comparisonJson(c.vsEmbree16c)}});
+                         {"agreement_vs_embree1", comparisonJson(c.vsEmbree1, c.grazingEdges1)},
+                         {"agreement_vs_embree16c", comparisonJson(c.vsEmbree16c, c.grazingEdges16c)}});
     }
     nlohmann::json frames = nlohmann::json::array();
     for (const render::TraceBenchFrame& f : report.frames) {

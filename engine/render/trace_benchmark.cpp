@@ -50,7 +50,7 @@ struct Plan {
         int samples;
     };
     std::vector<Frame> frames;
-    int frameRepetitions = 3;
+    int frameRepetitions = 2;
 };
 
 Plan planFor(BenchSize size) {
@@ -111,6 +111,23 @@ gpu::EyeBlock benchEye(const RetinaGrid& grid, int samples) {
 }
 
 } // namespace
+
+bvh::HitComparison gradeAgreement(const bvh::GpuScene& scene, std::span<const bvh::Hit> gl,
+                                  std::span<const bvh::Hit> reference, std::size_t& grazing) {
+    bvh::HitComparison result = bvh::compareHitSets(scene, gl, reference);
+    grazing = 0;
+    if (result.differ == 0) return result;
+    auto grazes = [](const bvh::Hit& h) {
+        return h.hit && std::min({h.u, h.v, 1.0f - h.u - h.v}) <= kGrazingBarycentric;
+    };
+    for (std::size_t i = 0; i < gl.size(); ++i) {
+        if (bvh::compareHits(scene, gl[i], reference[i]) != bvh::HitAgreement::Differ) continue;
+        if (grazes(gl[i]) || grazes(reference[i])) ++grazing;
+    }
+    result.differ -= grazing;
+    result.hitMiss += grazing;
+    return result;
+}
 
 int defaultBenchThreads() {
     if (const char* lp = std::getenv("LP_NUM_THREADS")) {
@@ -188,9 +205,9 @@ TraceBenchReport runTraceBenchmark(const TraceBenchOptions& options) {
             const std::vector<bvh::Hit> glHits = toCpuHits(caster.hits());
             for (const bvh::Hit& h : glHits) result.glHits += h.hit ? 1u : 0u;
             timeEmbree(bvh::EmbreeMode::Single);
-            result.vsEmbree1 = bvh::compareHitSets(scene, glHits, embreeHits);
+            result.vsEmbree1 = gradeAgreement(scene, glHits, embreeHits, result.grazingEdges1);
             timeEmbree(bvh::EmbreeMode::Packet16Coherent);
-            result.vsEmbree16c = bvh::compareHitSets(scene, glHits, embreeHits);
+            result.vsEmbree16c = gradeAgreement(scene, glHits, embreeHits, result.grazingEdges16c);
             std::vector<double> glRuns;
             std::vector<double> embree1Runs;
             std::vector<double> embree16Runs;

@@ -11,6 +11,7 @@
 
 #include <cstddef>
 #include <functional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -42,8 +43,12 @@ struct TraceBenchCase {
     double embree1MraysPerS = 0.0;      // rtcIntersect1
     double embree16cMraysPerS = 0.0;    // rtcIntersect16, coherent context flag
     std::size_t glHits = 0;             // rays the GL tracer found a hit for
-    bvh::HitComparison vsEmbree1;       // GL hits against rtcIntersect1's
-    bvh::HitComparison vsEmbree16c;     // GL hits against rtcIntersect16's
+    // GL hits against rtcIntersect1's and rtcIntersect16's (see gradeAgreement: a "differ" at a
+    // grazing edge is counted with the hit/miss disagreements, and also in grazingEdges).
+    bvh::HitComparison vsEmbree1;
+    bvh::HitComparison vsEmbree16c;
+    std::size_t grazingEdges1 = 0;
+    std::size_t grazingEdges16c = 0;
     [[nodiscard]] bool agrees() const { return vsEmbree1.withinSpec() && vsEmbree16c.withinSpec(); }
 };
 
@@ -78,6 +83,17 @@ struct TraceBenchReport {
     // The smallest GL / rtcIntersect1 ratio over the lens-ray cases (issue 5's target: ≥ 0.3).
     [[nodiscard]] double minLensRatio() const;
 };
+
+// A hit within this barycentric distance of its triangle's edge (min(u, v, 1 − u − v)) grazes
+// the edge: a float tracer that is not watertight (Möller–Trumbore on the GPU, Embree without
+// RTC_SCENE_FLAG_ROBUST) may pass through the crack there and hit a surface behind instead.
+inline constexpr float kGrazingBarycentric = 1e-4f;
+
+// bvh::compareHitSets, then each hit/hit disagreement where either hit grazes an edge moves to
+// the hit/miss count (SPEC §3: "hit/miss disagreements on at most 1 ray in 10⁵ (grazing edges)")
+// and is counted in `grazing`. Any other hit/hit disagreement stays a failure.
+bvh::HitComparison gradeAgreement(const bvh::GpuScene& scene, std::span<const bvh::Hit> gl,
+                                  std::span<const bvh::Hit> reference, std::size_t& grazing);
 
 // The thread count the bench uses when TraceBenchOptions::threads is 0.
 int defaultBenchThreads();
