@@ -38,6 +38,8 @@ struct BlurCase {
     int sizePx;
 };
 
+void PrintTo(const BlurCase& c, std::ostream* os) { *os << c.name; }
+
 class DefocusBlur : public ::testing::TestWithParam<BlurCase> {};
 
 TEST_P(DefocusBlur, SpotDiameterIsPupilTimesDefocus) {

@@ -143,6 +143,8 @@ struct CvdCase {
     double linear[4][3];
 };
 
+void PrintTo(const CvdCase& c, std::ostream* os) { *os << c.name; }
+
 class ColourVisionPatches : public ::testing::TestWithParam<CvdCase> {};
 
 TEST_P(ColourVisionPatches, EqualTheReferenceVectors) {
