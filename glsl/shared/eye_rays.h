@@ -88,36 +88,22 @@ ES_FN vec2 es_cranleyPattersonShift(uint frame, uint seed) {
 }
 
 // Area-uniform stratified sample `index` of `count` (SPEC §2's default sampler).
-// Samples come in antithetic pairs (2p, 2p + 1) over M = ceil(count/2) base points. The unit square
-// is cut into M strata of equal area 1/M: cols = ceil(sqrt(M)) columns; full rows of `cols` cells
-// of height cols/M, and a last row of the k = M − cols·(rows − 1) remaining cells of width 1/k. Base
-// point p sits in stratum p at the cell-relative point given by the frame's Cranley–Patterson shift
-// (from frame and seed; the same for every cell, i.e. a toroidal shift of the stratified grid);
-// its partner is (1 − u.x, u.y + ½ mod 1). es_polarDisk then maps the square to the disk.
+// Samples come in antithetic pairs (2p, 2p + 1) over M = ceil(count/2) base points. The base points
+// are a rank-1 (Fibonacci) lattice in the unit square, u_p = ((p + ½)/M, frac(p/φ)) — one point in
+// each of M equal slabs of u.x = r², and every point at its own angle — shifted (mod 1) by the
+// frame's Cranley–Patterson shift (from frame and seed; the same for every point). A partner is
+// (1 − u.x, u.y + ½ mod 1). es_polarDisk then maps the square to the disk.
 // Properties: deterministic in (index, count, frame, seed); every sample is uniform over the square
 // across frames, so accumulation converges to the exact disk for any count; within every frame
-// the mean r² is exactly R²/2 for even counts (pairs) and the centroid is at the centre for full
-// rows (evenly spaced angles, equal radii per row) — a one-frame spot is not biased.
+// the mean r² is exactly R²/2 for even counts (pairs), the 2M angles are all distinct (so one frame
+// resolves blur of any orientation, e.g. astigmatic line foci), and the centroid is near the centre.
 ES_FN vec2 es_pupilSampleStratified(uint index, uint count, uint frame, uint seed) {
     uint n = max(count, 1u);
     uint m = (n + 1u) / 2u;
     uint p = min(index / 2u, m - 1u);
-    uint cols = uint(ceil(sqrt(float(m))));
-    while (cols * cols < m) cols += 1u; // guard against sqrt rounding
-    while (cols > 1u && (cols - 1u) * (cols - 1u) >= m) cols -= 1u;
-    uint rows = (m + cols - 1u) / cols;
-    uint row = p / cols;
-    uint col = p - row * cols;
-    float rowHeight = float(cols) / float(m);
-    uint inRow = cols;
-    float y0 = float(row) * rowHeight;
-    float cellHeight = rowHeight;
-    if (row + 1u == rows) {
-        inRow = m - cols * (rows - 1u);
-        cellHeight = 1.0f - y0;
-    }
-    vec2 offset = es_cranleyPattersonShift(frame, seed);
-    vec2 u = vec2((float(col) + offset.x) / float(inRow), y0 + offset.y * cellHeight);
+    // frac(p/φ) as a 32-bit fixed-point Weyl sequence (2654435769 = 2³²/φ), exact in both languages.
+    float golden = float((p * 2654435769u) >> 8u) * (1.0f / 16777216.0f);
+    vec2 u = fract(vec2((float(p) + 0.5f) / float(m), golden) + es_cranleyPattersonShift(frame, seed));
     if ((index & 1u) == 1u) u = vec2(1.0f - u.x, fract(u.y + 0.5f));
     return es_polarDisk(clamp(u, vec2(0.0f), vec2(1.0f)));
 }

@@ -91,6 +91,27 @@ TEST(Samplers, StratifiedIsAreaUniformEveryFrame) {
     }
 }
 
+// One frame must already spread the pupil evenly in every direction: the blur spot's second
+// moment is F·Σ·Fᵀ with Σ the samples' moment, so an anisotropic Σ would misrender astigmatism
+// (line foci) until several frames accumulate. A uniform unit disk has E[x²] = E[y²] = 1/4, E[xy] = 0.
+TEST(Samplers, StratifiedOneFrameIsIsotropic) {
+    for (unsigned count : {16u, 32u, 64u}) {
+        for (unsigned frame = 0; frame < 6; ++frame) {
+            double xx = 0.0, yy = 0.0, xy = 0.0;
+            for (unsigned i = 0; i < count; ++i) {
+                const glm::dvec2 p(gpu::es_pupilSampleStratified(i, count, frame, 0));
+                xx += p.x * p.x;
+                yy += p.y * p.y;
+                xy += p.x * p.y;
+            }
+            const double tolerance = count >= 32 ? 0.08 : 0.15;
+            EXPECT_NEAR(xx / count / 0.25, 1.0, tolerance) << count << " samples, frame " << frame;
+            EXPECT_NEAR(yy / count / 0.25, 1.0, tolerance) << count << " samples, frame " << frame;
+            EXPECT_NEAR(xy / count / 0.25, 0.0, tolerance) << count << " samples, frame " << frame;
+        }
+    }
+}
+
 TEST(Samplers, StratifiedIsDeterministicAndRerandomisedPerFrame) {
     EXPECT_EQ(gpu::es_pupilSampleStratified(5, 64, 3, 9), gpu::es_pupilSampleStratified(5, 64, 3, 9));
     EXPECT_NE(gpu::es_pupilSampleStratified(5, 64, 3, 9), gpu::es_pupilSampleStratified(5, 64, 4, 9));
