@@ -291,6 +291,23 @@ void Renderer::dispatchTrace(unsigned accumulationTexture, unsigned sampleBegin,
     }
 }
 
+// Binds trace.comp with everything both of its modes read: image size, depth, mode, the eye's
+// pose, the scene buffers, the exact-sRGB texture view and table, the eye block, the G-buffer ids.
+void Renderer::useTraceProgram(unsigned mode) {
+    const GLuint program = gl_->traceProgram.id();
+    glUseProgram(program);
+    glProgramUniform2i(program, kTraceImageSize, settings_.widthPx, settings_.heightPx);
+    glProgramUniform1ui(program, kTraceMaxDepth, static_cast<GLuint>(settings_.maxDepth));
+    glProgramUniform1ui(program, kTraceMode, mode);
+    const glm::mat4 pose = eyeToWorld(pose_);
+    glProgramUniformMatrix4fv(program, kTraceEyeToWorld, 1, GL_FALSE, glm::value_ptr(pose));
+    gl_->scene.bind();
+    glBindTextureUnit(kTextureUnitSceneUnorm, gl_->sceneUnorm.id());
+    glBindBufferBase(GL_UNIFORM_BUFFER, kBindingSrgbTable, gl_->srgbTable.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, ES_BINDING_EYE, gl_->eyeBuffer.id());
+    glBindImageTexture(kImageUnitGBufferIds, gl_->gIds.id(), 0, GL_FALSE, 0, GL_READ_ONLY, GL_RG32UI);
+}
+
 void Renderer::renderFrame(const ProgressCallback& progress) {
     rasteriseGBuffer();
     eye_.frame.x = static_cast<std::uint32_t>(frames_);
@@ -306,18 +323,7 @@ void Renderer::renderFrame(const ProgressCallback& progress) {
     const int tilesY = (settings_.heightPx + settings_.tileSizePx - 1) / settings_.tileSizePx;
     const int total = batches * tilesX * tilesY;
 
-    const GLuint program = gl_->traceProgram.id();
-    glUseProgram(program);
-    glProgramUniform2i(program, kTraceImageSize, settings_.widthPx, settings_.heightPx);
-    glProgramUniform1ui(program, kTraceMaxDepth, static_cast<GLuint>(settings_.maxDepth));
-    glProgramUniform1ui(program, kTraceMode, kTraceLens);
-    const glm::mat4 pose = eyeToWorld(pose_);
-    glProgramUniformMatrix4fv(program, kTraceEyeToWorld, 1, GL_FALSE, glm::value_ptr(pose));
-    gl_->scene.bind();
-    glBindTextureUnit(kTextureUnitSceneUnorm, gl_->sceneUnorm.id());
-    glBindBufferBase(GL_UNIFORM_BUFFER, kBindingSrgbTable, gl_->srgbTable.id());
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, ES_BINDING_EYE, gl_->eyeBuffer.id());
-    glBindImageTexture(kImageUnitGBufferIds, gl_->gIds.id(), 0, GL_FALSE, 0, GL_READ_ONLY, GL_RG32UI);
+    useTraceProgram(kTraceLens);
 
     int done = 0;
     for (unsigned begin = 0; begin < samples; begin += batch)
@@ -332,18 +338,7 @@ void Renderer::renderPinhole() {
     const float zero[4] = {0.0f, 0.0f, 0.0f, 0.0f};
     glClearTexImage(gl_->pinhole.id(), 0, GL_RGBA, GL_FLOAT, zero);
 
-    const GLuint program = gl_->traceProgram.id();
-    glUseProgram(program);
-    glProgramUniform2i(program, kTraceImageSize, settings_.widthPx, settings_.heightPx);
-    glProgramUniform1ui(program, kTraceMaxDepth, static_cast<GLuint>(settings_.maxDepth));
-    glProgramUniform1ui(program, kTraceMode, kTracePinhole);
-    const glm::mat4 pose = eyeToWorld(pose_);
-    glProgramUniformMatrix4fv(program, kTraceEyeToWorld, 1, GL_FALSE, glm::value_ptr(pose));
-    gl_->scene.bind();
-    glBindTextureUnit(kTextureUnitSceneUnorm, gl_->sceneUnorm.id());
-    glBindBufferBase(GL_UNIFORM_BUFFER, kBindingSrgbTable, gl_->srgbTable.id());
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, ES_BINDING_EYE, gl_->eyeBuffer.id());
-    glBindImageTexture(kImageUnitGBufferIds, gl_->gIds.id(), 0, GL_FALSE, 0, GL_READ_ONLY, GL_RG32UI);
+    useTraceProgram(kTracePinhole);
     int done = 0;
     const int tilesX = (settings_.widthPx + settings_.tileSizePx - 1) / settings_.tileSizePx;
     const int tilesY = (settings_.heightPx + settings_.tileSizePx - 1) / settings_.tileSizePx;

@@ -120,6 +120,7 @@ public:
 private:
     struct Gl;
     void rasteriseGBuffer();
+    void useTraceProgram(unsigned mode);
     void dispatchTrace(unsigned accumulationTexture, unsigned sampleBegin, unsigned sampleEnd,
                        const ProgressCallback& progress, int& done, int total);
 

@@ -16,17 +16,13 @@
 #include "eye/eye_block.h"
 #include "eye/retina.h"
 #include "gl/context.h"
+#include "gl/gl_test_util.h" // test::glContext(): the one llvmpipe context per test program
 #include "render/renderer.h"
 #include "scene/primitives.h"
 #include "scene/scene.h"
 
 namespace eyesim::test {
 
-inline gl::Context& glContext() {
-    static std::unique_ptr<gl::Context> context = gl::createHeadlessContext(gl::Backend::EglSurfaceless);
-    context->makeCurrent();
-    return *context;
-}
 
 constexpr double kRadToArcmin = 10800.0 / 3.14159265358979323846;
 
