@@ -11,6 +11,8 @@
 #include <optional>
 #include <string>
 
+#include <unistd.h>
+
 #include <nlohmann/json.hpp>
 
 #include "app/cli/commands.h"
@@ -277,13 +279,20 @@ void runRender(const RenderFlags& flags) {
 
     const auto start = std::chrono::steady_clock::now();
     bool progressShown = false;
+    // On a terminal one line is rewritten in place; in a log, one line per 10% step.
+    const bool terminal = isatty(fileno(stderr)) != 0;
+    int lastDecile = -1;
     const auto report = [&](int frame, int done, int total) {
         const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         if (flags.quiet || seconds < 1.0) return;
         const double fraction = (frame + static_cast<double>(done) / std::max(total, 1)) / job.frames;
-        std::fprintf(stderr, "\rrender: frame %d/%d, %3.0f%%, %.1f s", frame + 1, job.frames, 100.0 * fraction, seconds);
+        const int decile = static_cast<int>(10.0 * fraction);
+        if (!terminal && decile == lastDecile) return;
+        lastDecile = decile;
+        std::fprintf(stderr, "%srender: frame %d/%d, %3.0f%%, %.1f s%s", terminal ? "\r" : "", frame + 1, job.frames,
+                     100.0 * fraction, seconds, terminal ? "" : "\n");
         std::fflush(stderr);
-        progressShown = true;
+        progressShown = terminal;
     };
     if (job.pinhole) {
         renderer.renderPinhole();
