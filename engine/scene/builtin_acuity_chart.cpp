@@ -102,13 +102,8 @@ void addChart(Scene& scene, const glm::mat4& chartToWorld, bool landolt, int fac
 } // namespace
 
 Scene makeAcuityChartScene() {
-    Scene scene;
-    scene.name = "builtin:acuity-chart";
-    const glm::vec3 eye{0.0f, kEyeHeightM, 0.0f};
-    scene.eye.position = eye;
-    scene.eye.lookAt = eye + glm::vec3(0.0f, 0.0f, -static_cast<float>(kDistanceM));
-    scene.eye.up = {0.0f, 1.0f, 0.0f};
-    scene.fixationDistanceM = kDistanceM;
+    Scene scene = builtin::makeSceneLookingAhead("builtin:acuity-chart", kEyeHeightM, kDistanceM);
+    const glm::vec3 eye = scene.eye.position;
     scene.background = {glm::vec3(0.02f), glm::vec3(0.02f)}; // closed room: never seen
     scene.ambient = glm::vec3(0.04f);
 

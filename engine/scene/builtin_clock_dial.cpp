@@ -39,14 +39,9 @@ constexpr float kFaceSizeM = 1.30f;
 } // namespace
 
 Scene makeClockDialScene() {
-    Scene scene;
-    scene.name = "builtin:clock-dial";
-    const glm::vec3 eye{0.0f, kEyeHeightM, 0.0f};
+    Scene scene = builtin::makeSceneLookingAhead("builtin:clock-dial", kEyeHeightM, kDistanceM);
+    const glm::vec3 eye = scene.eye.position;
     const auto d = static_cast<float>(kDistanceM);
-    scene.eye.position = eye;
-    scene.eye.lookAt = eye + glm::vec3(0.0f, 0.0f, -d);
-    scene.eye.up = {0.0f, 1.0f, 0.0f};
-    scene.fixationDistanceM = kDistanceM;
     scene.background = {glm::vec3(0.02f), glm::vec3(0.02f)};
     scene.ambient = glm::vec3(0.04f);
 

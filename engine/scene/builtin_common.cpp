@@ -30,6 +30,17 @@ Material unlitMaterial(std::string name, const glm::vec3& radiance) {
     return m;
 }
 
+Scene makeSceneLookingAhead(std::string name, float eyeHeightM, double fixationM) {
+    Scene scene;
+    scene.name = std::move(name);
+    const glm::vec3 eye{0.0f, eyeHeightM, 0.0f};
+    scene.eye.position = eye;
+    scene.eye.lookAt = eye + glm::vec3(0.0f, 0.0f, -static_cast<float>(fixationM));
+    scene.eye.up = {0.0f, 1.0f, 0.0f};
+    scene.fixationDistanceM = fixationM;
+    return scene;
+}
+
 int addMaterial(Scene& scene, Material material) {
     scene.materials.push_back(std::move(material));
     return static_cast<int>(scene.materials.size() - 1);

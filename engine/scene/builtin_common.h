@@ -21,6 +21,10 @@ inline constexpr double kRadPerArcmin = std::numbers::pi / (180.0 * 60.0);
 [[nodiscard]] Material diffuseMaterial(std::string name, const glm::vec3& albedo);
 [[nodiscard]] Material unlitMaterial(std::string name, const glm::vec3& radiance);
 
+// A scene named `name` whose eye stands at (0, eyeHeightM, 0) looking down −Z (+Y up), fixating
+// fixationM ahead: the clinical set-up of every built-in chart.
+Scene makeSceneLookingAhead(std::string name, float eyeHeightM, double fixationM);
+
 // Appends a material and returns its index.
 int addMaterial(Scene& scene, Material material);
 // Appends `from`'s vertices and triangles to `into` (indices offset; both must carry normals and

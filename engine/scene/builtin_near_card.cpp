@@ -70,14 +70,9 @@ std::string fillLine(const builtin::Font& font, double xHeightM, const std::stri
 } // namespace
 
 Scene makeNearCardScene() {
-    Scene scene;
-    scene.name = "builtin:near-card";
-    const glm::vec3 eye{0.0f, kEyeHeightM, 0.0f};
+    Scene scene = builtin::makeSceneLookingAhead("builtin:near-card", kEyeHeightM, kDistanceM);
+    const glm::vec3 eye = scene.eye.position;
     const auto d = static_cast<float>(kDistanceM);
-    scene.eye.position = eye;
-    scene.eye.lookAt = eye + glm::vec3(0.0f, 0.0f, -d);
-    scene.eye.up = {0.0f, 1.0f, 0.0f};
-    scene.fixationDistanceM = kDistanceM;
     scene.background = {glm::vec3(0.25f), glm::vec3(0.1f)};
     scene.ambient = glm::vec3(0.05f);
 

@@ -81,13 +81,8 @@ struct Building {
 } // namespace
 
 Scene makeStreetScene() {
-    Scene scene;
-    scene.name = "builtin:street";
-    const glm::vec3 eye{0.0f, kEyeHeightM, 0.0f};
-    scene.eye.position = eye;
-    scene.eye.lookAt = eye + glm::vec3(0.0f, 0.0f, -6.0f);
-    scene.eye.up = {0.0f, 1.0f, 0.0f};
-    scene.fixationDistanceM = 6.0;
+    Scene scene = builtin::makeSceneLookingAhead("builtin:street", kEyeHeightM, 6.0);
+    const glm::vec3 eye = scene.eye.position;
     scene.background = {{0.25f, 0.45f, 0.9f}, {0.75f, 0.8f, 0.85f}};
     scene.ambient = glm::vec3(0.12f);
 
