@@ -51,7 +51,11 @@ TEST(Studio, MyopeIsSharpOnlyWithGlasses) {
     const std::filesystem::path shot = dir / "window.png";
     const std::filesystem::path views = dir / "view";
     std::filesystem::remove(shot);
-    const std::string cmd = std::string(EYESIM_XVFB_RUN) + " -a -s '-screen 0 1024x700x24' " + EYESIM_STUDIO +
+    // Under the sanitizer build, leak checking is off for this child only: the X11/GLX window stack
+    // under Xvfb leaks 112 bytes at exit in frames LeakSanitizer cannot symbolise (it names only
+    // libubsan as the allocator). The headless GL tests keep leak checking on.
+    const std::string cmd = std::string("ASAN_OPTIONS=\"${ASAN_OPTIONS}:detect_leaks=0\" ") + EYESIM_XVFB_RUN +
+                            " -a -s '-screen 0 1024x700x24' " + EYESIM_STUDIO +
                             " --patient " + EYESIM_STUDIO_TEST_DIR + "/myope-with-glasses.json" +
                             " --scene builtin:acuity-chart --width 96 --height 64 --frames 1" +
                             " --window-width 900 --window-height 600 --screenshot " + shot.string() +
