@@ -37,7 +37,7 @@
 // scalar load per lane and component. textureSize() bounds every index, like .length() would.
 layout(binding = ES_TEXTURE_UNIT_BVH_NODES) uniform samplerBuffer es_nodeTexels;
 layout(binding = ES_TEXTURE_UNIT_TRI_VERTS) uniform samplerBuffer es_triVertTexels;
-layout(binding = ES_TEXTURE_UNIT_BVH_WIDE_NODES) uniform samplerBuffer es_wideNodeTexels;
+layout(binding = ES_TEXTURE_UNIT_BVH_WIDE_NODES) uniform usamplerBuffer es_wideNodeTexels;
 
 uint es_nodeCount() {
     return uint(textureSize(es_nodeTexels)) / 4u;
@@ -271,8 +271,9 @@ bool es_traceAnyTwoWide(vec3 origin, vec3 dir, float tMin, float tMax) {
     return false;
 }
 
-// Four-wide nodes (shared/scene_layout.h's BvhWideChild; bvh/four_wide.h builds them from the
-// two-wide tree): the same while-while loop, four slab tests per node from 8 texels; the hit
+// Four-wide nodes (shared/scene_layout.h's BvhQuantNode; bvh/four_wide.h builds them from the
+// two-wide tree): the same while-while loop, four slab tests per node from 4 texels (boxes
+// quantised to a byte per plane: 1.07–1.09× the float boxes' 8 texels, attempt 18); the hit
 // interior children sorted by entry distance (a sorting network) for closest hits, the nearest
 // entered and the others pushed farthest first; up to four pending leaf ranges tested in one
 // merged loop. For closest hits 0.96–1.26× the two-wide loop on llvmpipe (docs/performance.md,
@@ -280,7 +281,7 @@ bool es_traceAnyTwoWide(vec3 origin, vec3 dir, float tMin, float tMax) {
 // ES_BVH_TWO_WIDE selects the two-wide loop (for A/B runs). Any-hit queries stay on the
 // two-wide loop: through the wide nodes they measured 0.85× (attempt 17).
 uint es_wideNodeCount() {
-    return uint(textureSize(es_wideNodeTexels)) / 8u;
+    return uint(textureSize(es_wideNodeTexels)) / 4u;
 }
 
 void es_sortEntry(inout float ta, inout uint na, inout float tb, inout uint nb) {
@@ -313,15 +314,24 @@ EsHit es_traceClosestWide(vec3 origin, vec3 dir, float tMin, float tMax) {
         uvec2 leaf0 = uvec2(0u), leaf1 = uvec2(0u), leaf2 = uvec2(0u), leaf3 = uvec2(0u);
         while (work < ES_BVH_MAX_ITERATIONS) {
             work += 1u;
-            int base = int(node) * 8;
             float t0 = never, t1 = never, t2 = never, t3 = never;
             uint n0 = 0u, n1 = 0u, n2 = 0u, n3 = 0u;
+            // One quantised node (shared/scene_layout.h's BvhQuantNode): 4 texels for 4 boxes.
+            int base = int(node) * 4;
+            uvec4 head = texelFetch(es_wideNodeTexels, base);
+            uvec4 qlo = texelFetch(es_wideNodeTexels, base + 1);
+            uvec4 qhi = texelFetch(es_wideNodeTexels, base + 2);
+            uvec4 qindex = texelFetch(es_wideNodeTexels, base + 3);
+            vec3 qorigin = uintBitsToFloat(head.xyz);
+            vec3 qscale = uintBitsToFloat(((uvec3(head.w) >> uvec3(0u, 8u, 16u)) & 0xFFu) << 23u); // 2^(e − 127)
             for (int c = 0; c < 4; ++c) {
-                vec4 lo = texelFetch(es_wideNodeTexels, base + 2 * c);
-                vec4 hi = texelFetch(es_wideNodeTexels, base + 2 * c + 1);
-                vec2 span = es_slab(ray, lo.xyz, hi.xyz, tMin, best.t);
-                uint index = floatBitsToUint(lo.w);
-                uint count = floatBitsToUint(hi.w);
+                uint shift = 8u * uint(c);
+                // q · scale is exact, so this is the box bvh::decodeQuantChild gives on the CPU.
+                vec3 bmin = qorigin + vec3((qlo.xyz >> shift) & 0xFFu) * qscale;
+                vec3 bmax = qorigin + vec3((qhi.xyz >> shift) & 0xFFu) * qscale;
+                vec2 span = es_slab(ray, bmin, bmax, tMin, best.t);
+                uint index = qindex[c];
+                uint count = (qlo.w >> shift) & 0xFFu;
                 bool hit = span.x <= span.y;
                 uvec2 range = (hit && count > 0u) ? es_leafRange(index, count, triCount) : uvec2(0u);
                 float enter = (hit && count == 0u && index < nodeCount) ? span.x : never;

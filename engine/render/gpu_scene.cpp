@@ -206,7 +206,7 @@ GpuScene buildGpuScene(const scene::Scene& scene, const GpuSceneOptions& options
                                          static_cast<std::uint32_t>(gpuScene.materials.size()),
                                          static_cast<std::uint32_t>(gpuScene.lights.size()));
     bvh::validateTriangleBvh(gpuScene.bvh); // the collapse follows the tree's indices
-    gpuScene.wideNodes = bvh::collapseToFourWide(gpuScene.bvh.nodes);
+    gpuScene.wideNodes = bvh::quantiseFourWide(bvh::collapseToFourWide(gpuScene.bvh.nodes));
     validateGpuScene(gpuScene);
     return gpuScene;
 }
@@ -215,7 +215,7 @@ void validateGpuScene(const GpuScene& scene) {
     bvh::validateTriangleBvh(scene.bvh);
     const std::size_t nodeCount = scene.bvh.nodes.size();
     const std::size_t triCount = scene.bvh.triVerts.size();
-    bvh::validateFourWide(scene.wideNodes, triCount);
+    bvh::validateQuantisedFourWide(scene.wideNodes, triCount);
     checkSize(scene.triNormals.size(), triCount, "triNormals");
     checkSize(scene.triUVs.size(), triCount, "triUVs");
     checkSize(scene.triInfo.size(), triCount, "triInfo");

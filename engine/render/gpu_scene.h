@@ -30,8 +30,9 @@ struct TextureArray {
 
 struct GpuScene {
     bvh::TriangleBvh bvh;                    // nodes and vertices, leaf order
-    // bvh.nodes collapsed to four-wide nodes (bvh/four_wide.h), what the single-ray traversal reads.
-    std::vector<gpu::BvhWideChild> wideNodes;
+    // bvh.nodes collapsed to four-wide nodes with quantised boxes (bvh/four_wide.h): what the
+    // closest-hit traversal reads.
+    std::vector<gpu::BvhQuantNode> wideNodes;
     std::vector<gpu::TriNormals> triNormals; // the same order as bvh.triVerts
     std::vector<gpu::TriUVs> triUVs;
     std::vector<gpu::TriInfo> triInfo;

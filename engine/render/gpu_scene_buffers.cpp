@@ -78,21 +78,22 @@ gl::Texture uploadTextures(const TextureArray& textures, std::string_view sceneN
     return texture;
 }
 
-// `buffer` (of `elements` std430 structs, `texelsPerElement` vec4s each) viewed as an RGBA32F
-// buffer texture, so traversal can fetch a node or a triangle in whole vec4s.
+// `buffer` (of `elements` std430 structs, `texelsPerElement` 16-byte texels each) viewed as a
+// buffer texture of `format` (RGBA32F, or RGBA32UI for the packed wide nodes), so traversal can
+// fetch a node or a triangle in whole vec4s.
 gl::Texture texelView(const gl::Buffer& buffer, std::size_t elements, std::size_t texelsPerElement,
-                      std::string_view sceneName, std::string_view bufferName) {
+                      std::string_view sceneName, std::string_view bufferName, GLenum format = GL_RGBA32F) {
     const long long texels = static_cast<long long>(elements * texelsPerElement);
     const long long maxTexels = glInteger(GL_MAX_TEXTURE_BUFFER_SIZE);
     if (texels > maxTexels) {
         throw InputError(std::string(sceneName) + ": the " + std::string(bufferName) + " buffer needs " +
-                         std::to_string(texels) + " RGBA32F texels, over this GL's GL_MAX_TEXTURE_BUFFER_SIZE of " +
+                         std::to_string(texels) + " 16-byte texels, over this GL's GL_MAX_TEXTURE_BUFFER_SIZE of " +
                          std::to_string(maxTexels));
     }
     gl::Texture texture = gl::makeTexture(GL_TEXTURE_BUFFER);
     // An empty attribute's buffer is gl::makeBuffer's 16-byte placeholder: one texel, which is
     // less than one element, so the shader counts zero elements.
-    glTextureBufferRange(texture.id(), GL_RGBA32F, buffer.id(), 0, static_cast<GLsizeiptr>(std::max(texels, 1LL) * 16));
+    glTextureBufferRange(texture.id(), format, buffer.id(), 0, static_cast<GLsizeiptr>(std::max(texels, 1LL) * 16));
     return texture;
 }
 
@@ -138,7 +139,8 @@ GpuSceneBuffers::GpuSceneBuffers(const GpuScene& scene, std::string_view sceneNa
     textures_ = uploadTextures(scene.textures, sceneName, total);
     texturesUnorm_ = unormView(textures_.id());
     nodeTexels_ = texelView(nodes_, scene.bvh.nodes.size(), sizeof(gpu::BvhNode) / 16, sceneName, "bvh_nodes");
-    wideNodeTexels_ = texelView(wideNodes_, scene.wideNodes.size(), sizeof(gpu::BvhWideChild) / 16, sceneName, "bvh_wide_nodes");
+    wideNodeTexels_ = texelView(wideNodes_, scene.wideNodes.size(), sizeof(gpu::BvhQuantNode) / 16, sceneName, "bvh_wide_nodes",
+                                GL_RGBA32UI);
     triVertTexels_ = texelView(triVerts_, scene.bvh.triVerts.size(), sizeof(gpu::TriVerts) / 16, sceneName, "tri_verts");
     nodeCount_ = scene.bvh.nodes.size();
     triangleCount_ = scene.bvh.triVerts.size();

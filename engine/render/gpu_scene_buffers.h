@@ -57,7 +57,7 @@ private:
     gl::Texture textures_;
     gl::Texture texturesUnorm_; // textures_ as GL_RGBA8 (glTextureView)
     gl::Texture nodeTexels_;    // nodes_ as an RGBA32F buffer texture
-    gl::Texture wideNodeTexels_; // wideNodes_ as an RGBA32F buffer texture
+    gl::Texture wideNodeTexels_; // wideNodes_ as an RGBA32UI buffer texture
     gl::Texture triVertTexels_; // triVerts_ as an RGBA32F buffer texture
     std::size_t nodeCount_ = 0;
     std::size_t triangleCount_ = 0;

@@ -23,8 +23,8 @@
 // traversal's fetch path (glsl/bvh_traverse.glsl).
 #define ES_TEXTURE_UNIT_BVH_NODES 4
 #define ES_TEXTURE_UNIT_TRI_VERTS 5
-// Texture unit of the four-wide nodes (BvhWideChild, 2 RGBA32F texels each, 4 per node): the
-// single-ray traversal's node fetch (glsl/bvh_traverse.glsl). Its buffer is only a texture, no SSBO.
+// Texture unit of the quantised four-wide nodes (BvhQuantNode, 4 RGBA32UI texels each): the
+// closest-hit traversal's node fetch (glsl/bvh_traverse.glsl). Its buffer is only a texture, no SSBO.
 #define ES_TEXTURE_UNIT_BVH_WIDE_NODES 6
 
 // Traversal bounds: a fixed stack and an iteration cap, so bad data gives a miss, never a hang.
@@ -59,14 +59,22 @@ struct BvhNode {
     vec3 rightMax; uint rightCount;  // 64 bytes
 };
 
-// One child of a four-wide BVH node; node i is children [4i, 4i + 4) (bvh/four_wide.h collapses
-// the two-wide BVH into it). count == 0: an interior child, `index` the wide node; count > 0: a
-// leaf holding triangles [index, index + count); an absent child as for BvhNode.
-struct BvhWideChild {
-    vec3 min; uint index; // 16 bytes
-    vec3 max; uint count; // 32 bytes
-};
+// A four-wide BVH node (bvh/four_wide.h collapses the two-wide BVH into these), its children's
+// boxes quantised to one byte per plane: 64 bytes, 4 texels, where float boxes would take 128.
+// Child c's box on axis a is [origin[a] + lo[a]_c · s[a], origin[a] + hi[a]_c · s[a]], where x_c
+// is byte c (bits 8c…8c + 7) of x and s[a] = 2^(e[a] − 127), e[a] byte a of `exponents`; every
+// product q · s is exact in float, so the CPU and the GPU decode the same box, and it contains
+// the child's full-precision box. Byte c of lo.w is child c's triangle count: 0 is an interior
+// child, index[c] its wide node (always after this one); > 0 a leaf holding triangles
+// [index[c], index[c] + count). An absent child has count 0, index ES_INVALID_INDEX and box bytes
+// lo 255, hi 0 (inverted; traversal skips it by its index). Node 0 is the root.
 #define ES_BVH_WIDTH 4
+struct BvhQuantNode {
+    vec3 origin; uint exponents; // 16 bytes
+    uvec4 lo;                    // 32 bytes: xyz the minima, w the counts
+    uvec4 hi;                    // 48 bytes: xyz the maxima, w 0
+    uvec4 index;                 // 64 bytes
+};
 
 // World-space vertices (w = 1).
 struct TriVerts {
@@ -125,7 +133,7 @@ ES_END_NAMESPACE
 
 #ifdef __cplusplus
 static_assert(sizeof(eyesim::gpu::BvhNode) == 64);
-static_assert(sizeof(eyesim::gpu::BvhWideChild) == 32);
+static_assert(sizeof(eyesim::gpu::BvhQuantNode) == 64);
 static_assert(sizeof(eyesim::gpu::TriVerts) == 48);
 static_assert(sizeof(eyesim::gpu::TriNormals) == 48);
 static_assert(sizeof(eyesim::gpu::TriUVs) == 32);

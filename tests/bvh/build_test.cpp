@@ -286,9 +286,10 @@ TEST(GpuBytes, PerBufferSizesFollowTheLayout) {
     EXPECT_EQ(bytesOf("tri_info"), 16u * 1000);
     EXPECT_EQ(bytesOf("materials"), 80u);
     EXPECT_EQ(bytesOf("scene_globals"), 64u);
-    // Four-wide nodes: 4 children of 32 bytes each.
-    EXPECT_EQ(bytesOf("bvh_wide_nodes"), 128 * (g.wideNodes.size() / 4));
-    EXPECT_EQ(gpuBytesTotal(g), 64 * g.bvh.nodes.size() + 32 * g.wideNodes.size() + 144u * 1000 + 80 + 64);
+    // Four-wide nodes, boxes quantised: 64 bytes each (half the two-wide nodes they replace).
+    EXPECT_EQ(bytesOf("bvh_wide_nodes"), 64 * g.wideNodes.size());
+    EXPECT_LT(g.wideNodes.size(), g.bvh.nodes.size());
+    EXPECT_EQ(gpuBytesTotal(g), 64 * g.bvh.nodes.size() + 64 * g.wideNodes.size() + 144u * 1000 + 80 + 64);
 }
 
 TEST(GpuBytes, BudgetCheckTripsForASmallLimit) {

@@ -18,6 +18,7 @@
 #include "render/gpu_scene.h"
 #include "bench/embree_reference.h"
 #include "bench/hit_agreement.h"
+#include "bvh/four_wide.h"
 #include "bvh/traverse.h"
 #include "core/error.h"
 #include "gl/gl_test_util.h"
@@ -288,27 +289,32 @@ protected:
         const glm::vec3 hi(10.0f);
         return gpu::BvhNode{lo, left, hi, 0u, lo, right, hi, 0u};
     }
-    static gpu::BvhWideChild wideInterior(std::uint32_t node) {
-        return gpu::BvhWideChild{glm::vec3(-10.0f), node, glm::vec3(10.0f), 0u};
+    static bvh::WideChild wideInterior(std::uint32_t node) {
+        return bvh::WideChild{glm::vec3(-10.0f), node, glm::vec3(10.0f), 0u};
     }
-    static gpu::BvhWideChild wideLeaf(std::uint32_t first, std::uint32_t count) {
-        return gpu::BvhWideChild{glm::vec3(-10.0f), first, glm::vec3(10.0f), count};
+    static bvh::WideChild wideLeaf(std::uint32_t first, std::uint32_t count) {
+        return bvh::WideChild{glm::vec3(-10.0f), first, glm::vec3(10.0f), count};
     }
-    static gpu::BvhWideChild wideAbsent() {
-        return gpu::BvhWideChild{glm::vec3(1.0f), ES_INVALID_INDEX, glm::vec3(-1.0f), 0u};
+    static bvh::WideChild wideAbsent() {
+        return bvh::WideChild{glm::vec3(1.0f), ES_INVALID_INDEX, glm::vec3(-1.0f), 0u};
+    }
+    // Four children per node, quantised as the scene build does (no validation: the point is bad
+    // indices).
+    static std::vector<gpu::BvhQuantNode> quantised(const std::vector<bvh::WideChild>& children) {
+        return bvh::quantiseFourWide(children);
     }
     // Casts through `wide` (four-wide nodes, the default traversal) when given, else `nodes`
     // (two-wide, ES_BVH_TWO_WIDE).
     std::vector<gpu::RayHit> cast(const std::vector<gpu::BvhNode>& nodes, const std::vector<gpu::TriVerts>& tris,
-                                  const std::vector<gpu::BvhWideChild>& wide = {}) {
+                                  const std::vector<gpu::BvhQuantNode>& wide = {}) {
         if (wide.empty()) {
             RayCasterSettings twoWide;
             twoWide.defines = {{"ES_BVH_TWO_WIDE", "1"}};
             caster_ = std::make_unique<RayCaster>(twoWide);
         }
-        wide_ = gl::makeBuffer(std::max<std::size_t>(wide.size(), 1) * sizeof(gpu::BvhWideChild), wide.empty() ? nullptr : wide.data(), 0);
+        wide_ = gl::makeBuffer(std::max<std::size_t>(wide.size(), 1) * sizeof(gpu::BvhQuantNode), wide.empty() ? nullptr : wide.data(), 0);
         wideTexels_ = gl::makeTexture(GL_TEXTURE_BUFFER);
-        glTextureBuffer(wideTexels_.id(), GL_RGBA32F, wide_.id());
+        glTextureBuffer(wideTexels_.id(), GL_RGBA32UI, wide_.id());
         glBindTextureUnit(ES_TEXTURE_UNIT_BVH_WIDE_NODES, wideTexels_.id());
         nodes_ = gl::makeBuffer(nodes.size() * sizeof(gpu::BvhNode), nodes.data(), 0);
         tris_ = gl::makeBuffer(tris.size() * sizeof(gpu::TriVerts), tris.empty() ? nullptr : tris.data(), 0);
@@ -348,18 +354,36 @@ TEST_F(RaycastCorruptData, SelfReferencingNodesEndAtTheIterationCap) {
 
 TEST_F(RaycastCorruptData, SelfReferencingWideNodesEndAtTheIterationCap) {
     const std::vector<gpu::RayHit> hits =
-        cast({interior(0u, 0u)}, {}, {wideInterior(0u), wideInterior(0u), wideInterior(0u), wideInterior(0u)});
+        cast({interior(0u, 0u)}, {}, quantised({wideInterior(0u), wideInterior(0u), wideInterior(0u), wideInterior(0u)}));
     for (const gpu::RayHit& h : hits) EXPECT_EQ(h.triangle, ES_INVALID_INDEX);
+    EXPECT_LT(seconds_, 60.0);
+}
+
+TEST_F(RaycastCorruptData, GarbageWideNodesNeverReadOutsideTheBuffersOrHang) {
+    // Random bytes for every field of 64 quantised nodes — exponents that make a scale 0, infinite
+    // or NaN, indices anywhere, counts up to 255 — over the one real triangle. Every hit must be
+    // that triangle, and the cast must end (the iteration cap).
+    const gpu::TriVerts quadHalf{glm::vec4(-1, -1, 0, 1), glm::vec4(1, -1, 0, 1), glm::vec4(-1, 1, 0, 1)};
+    std::mt19937 rng(12);
+    std::vector<gpu::BvhQuantNode> wide(64);
+    for (gpu::BvhQuantNode& n : wide) {
+        auto* words = reinterpret_cast<std::uint32_t*>(&n);
+        for (std::size_t w = 0; w < sizeof(n) / 4; ++w) words[w] = static_cast<std::uint32_t>(rng());
+        for (int c = 0; c < ES_BVH_WIDTH; ++c) n.index[c] %= 80u; // some inside the 64 nodes, some past them
+    }
+    const std::vector<gpu::RayHit> hits = cast({interior(0u, 0u)}, {quadHalf}, wide);
+    for (const gpu::RayHit& h : hits) EXPECT_TRUE(h.triangle == ES_INVALID_INDEX || h.triangle == 0u) << h.triangle;
     EXPECT_LT(seconds_, 60.0);
 }
 
 TEST_F(RaycastCorruptData, OutOfRangeWideIndicesAreSkipped) {
     // As below, in four-wide nodes: a child past the node array, a leaf past the triangles, a
-    // leaf overhanging the end (clipped to the one triangle), an absent slot.
+    // leaf overhanging the end (255 triangles, clipped to the one there is), an absent slot.
     const gpu::TriVerts quadHalf{glm::vec4(-1, -1, 0, 1), glm::vec4(1, -1, 0, 1), glm::vec4(-1, 1, 0, 1)};
-    const std::vector<gpu::RayHit> hits = cast({interior(0u, 0u)}, {quadHalf},
-                                               {wideInterior(1u), wideInterior(7u), wideAbsent(), wideAbsent(),
-                                                wideLeaf(1000u, 5u), wideLeaf(0u, 0xFFFFFFFFu), wideInterior(1000u), wideAbsent()});
+    const std::vector<gpu::RayHit> hits =
+        cast({interior(0u, 0u)}, {quadHalf},
+             quantised({wideInterior(1u), wideInterior(7u), wideAbsent(), wideAbsent(), wideLeaf(1000u, 5u),
+                        wideLeaf(0u, 255u), wideInterior(1000u), wideAbsent()}));
     EXPECT_EQ(hits[0].triangle, 0u);
     EXPECT_NEAR(hits[0].t, 5.0f, 1e-5f);
     EXPECT_EQ(hits[1].triangle, 0u);
