@@ -9,12 +9,15 @@
 //       NAME=VALUE defines ("" = the default shader)
 //   trace_variants pinhole TRIANGLES SIDE ROUNDS VARIANTS...   the same with pinhole rays
 //   trace_variants determinism TRIANGLES BUILDS                 BVH bytes of repeated builds
-//   trace_variants frame TRIANGLES SIDE SAMPLES ROUNDS
+//   trace_variants frame TRIANGLES SIDE SAMPLES ROUNDS [VARIANT...]
 //       the bench's Whitted frame (depth 2) of SIDE² × SAMPLES eye rays against the default
 //       shader's lens rays (SIDE² × 17) into the same scene, interleaved: frame ms, every ray the
-//       frame cast, its Mrays/s and that rate ÷ the lens-ray rate (issue 12's shading overhead)
+//       frame cast, its Mrays/s and that rate ÷ the lens-ray rate (issue 12's shading overhead);
+//       with VARIANTs (define lists for trace.comp, as above), one frame of each per round and
+//       whether each variant's image equals the first's
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -31,6 +34,7 @@
 #include "gl/context.h"
 #include "render/gpu_scene.h"
 #include "render/gpu_scene_buffers.h"
+#include "render/render_programs.h"
 #include "render/renderer.h"
 
 namespace {
@@ -134,11 +138,12 @@ int ab(bool lens, std::size_t triangles, int side, int rounds, const std::vector
     return 0;
 }
 
-int frame(std::size_t triangles, int side, int samples, int rounds) {
+int frame(std::size_t triangles, int side, int samples, int rounds, std::vector<std::string> variants) {
+    if (variants.empty()) variants.emplace_back();
     auto context = gl::createHeadlessContext(gl::Backend::Auto);
     const scene::Scene source = bench::makeBenchScene(triangles, 1);
     const render::GpuScene scene = render::buildGpuScene(source);
-    const render::GpuSceneBuffers buffers(scene, "bench");
+    const auto buffers = std::make_shared<const render::GpuSceneBuffers>(scene, "bench");
     const bench::RetinaGrid grid{side, side, 40.0};
     bench::RayCaster caster(bench::RayCasterSettings{});
     caster.setRays(bench::makeLensRays(grid, {}));
@@ -168,33 +173,58 @@ int frame(std::size_t triangles, int side, int samples, int rounds) {
     }
     bench::RayCaster shadowCaster(bench::RayCasterSettings{});
     shadowCaster.setRays(shadowRays);
-    render::Renderer renderer(scene, source.eye,
-                              render::RendererSettings{.widthPx = side, .heightPx = side, .maxDepth = 2, .countRays = true},
-                              "bench");
-    renderer.setEye(bench::frameBenchEye(grid, samples));
-    auto timeFrame = [&] {
+    // One renderer per trace.comp variant, on the same uploaded scene.
+    std::vector<std::unique_ptr<render::Renderer>> renderers;
+    for (const std::string& v : variants) {
+        const auto programs = std::make_shared<const render::RenderPrograms>(parseDefines(v));
+        renderers.push_back(std::make_unique<render::Renderer>(
+            buffers, programs, source.eye,
+            render::RendererSettings{.widthPx = side, .heightPx = side, .maxDepth = 2, .countRays = true}));
+        renderers.back()->setEye(bench::frameBenchEye(grid, samples));
+    }
+    auto timeFrame = [&](render::Renderer& renderer) {
         renderer.reset();
         const auto start = Clock::now();
         renderer.renderFrame();
         return std::chrono::duration<double>(Clock::now() - start).count();
     };
-    caster.cast(buffers, bench::RayQuery::Closest);
-    timeFrame();
-    std::vector<double> frameRuns, lensRuns, shadowRuns;
+    caster.cast(*buffers, bench::RayQuery::Closest);
+    for (auto& r : renderers) timeFrame(*r);
+    std::vector<std::vector<double>> frameRuns(renderers.size());
+    std::vector<double> lensRuns, shadowRuns;
     for (int r = 0; r < rounds; ++r) {
-        frameRuns.push_back(timeFrame());
-        lensRuns.push_back(caster.cast(buffers, bench::RayQuery::Closest));
-        shadowRuns.push_back(shadowCaster.cast(buffers, bench::RayQuery::Any));
+        for (std::size_t v = 0; v < renderers.size(); ++v) frameRuns[v].push_back(timeFrame(*renderers[v]));
+        lensRuns.push_back(caster.cast(*buffers, bench::RayQuery::Closest));
+        shadowRuns.push_back(shadowCaster.cast(*buffers, bench::RayQuery::Any));
     }
-    const double frameS = median(frameRuns);
-    const double frameRate = static_cast<double>(renderer.raysCast()) / frameS * 1e-6;
     const double lensRate = lensRays / median(lensRuns) * 1e-6;
     const double shadowRate = static_cast<double>(shadowRays.size()) / median(shadowRuns) * 1e-6;
-    std::printf("%zu triangles, %dx%dx%d frame: %.0f ms, %llu rays (%lld eye rays), %.3f Mrays/s; lens rays %.3f Mrays/s; "
-                "frame / lens %.3f; %zu shadow rays of the lens rays' hits (any hit) %.3f Mrays/s\n",
-                scene.bvh.triVerts.size(), side, side, samples, frameS * 1e3,
-                static_cast<unsigned long long>(renderer.raysCast()), static_cast<long long>(renderer.raysPerFrame()), frameRate,
-                lensRate, frameRate / lensRate, shadowRays.size(), shadowRate);
+    std::printf("%zu triangles, %dx%dx%d frames; lens rays %.3f Mrays/s; %zu shadow rays of the lens rays' hits (any hit) "
+                "%.3f Mrays/s\n",
+                scene.bvh.triVerts.size(), side, side, samples, lensRate, shadowRays.size(), shadowRate);
+    const std::vector<float> reference = renderers[0]->readRadiance();
+    for (std::size_t v = 0; v < renderers.size(); ++v) {
+        render::Renderer& renderer = *renderers[v];
+        const double frameS = median(frameRuns[v]);
+        const double frameRate = static_cast<double>(renderer.raysCast()) / frameS * 1e-6;
+        const std::vector<float> image = renderer.readRadiance();
+        double maxRelative = 0.0; // largest |a − b| / max(|a|, |b|) over the channels
+        std::size_t differing = 0;
+        for (std::size_t i = 0; i < image.size() && image.size() == reference.size(); ++i) {
+            if (image[i] == reference[i]) continue;
+            ++differing;
+            const double scale = std::max(std::abs(static_cast<double>(image[i])), std::abs(static_cast<double>(reference[i])));
+            maxRelative = std::max(maxRelative, std::abs(static_cast<double>(image[i]) - reference[i]) / scale);
+        }
+        char comparison[160] = "";
+        if (v > 0 && differing == 0) std::snprintf(comparison, sizeof comparison, ", image identical");
+        if (v > 0 && differing > 0)
+            std::snprintf(comparison, sizeof comparison, ", image DIFFERS in %zu of %zu channels (at most %.2g relative)",
+                          differing, image.size(), maxRelative);
+        std::printf("  %-40s frame %.0f ms, %llu rays (%lld eye rays), %.3f Mrays/s, frame / lens %.3f%s\n",
+                    ("\"" + variants[v] + "\"").c_str(), frameS * 1e3, static_cast<unsigned long long>(renderer.raysCast()),
+                    static_cast<long long>(renderer.raysPerFrame()), frameRate, frameRate / lensRate, comparison);
+    }
     return 0;
 }
 
@@ -208,10 +238,11 @@ int main(int argc, char** argv) {
             std::vector<std::string> variants(argv + 5, argv + argc);
             return ab(mode == "ab", std::strtoull(argv[2], nullptr, 10), std::atoi(argv[3]), std::atoi(argv[4]), variants);
         }
-        if (mode == "frame" && argc == 6)
-            return frame(std::strtoull(argv[2], nullptr, 10), std::atoi(argv[3]), std::atoi(argv[4]), std::atoi(argv[5]));
+        if (mode == "frame" && argc >= 6)
+            return frame(std::strtoull(argv[2], nullptr, 10), std::atoi(argv[3]), std::atoi(argv[4]), std::atoi(argv[5]),
+                         std::vector<std::string>(argv + 6, argv + argc));
         std::fprintf(stderr, "usage: trace_variants ab|pinhole TRIANGLES SIDE ROUNDS VARIANT... | determinism TRIANGLES BUILDS"
-                             " | frame TRIANGLES SIDE SAMPLES ROUNDS\n");
+                             " | frame TRIANGLES SIDE SAMPLES ROUNDS [VARIANT...]\n");
         return 2;
     } catch (const std::exception& e) {
         std::fprintf(stderr, "trace_variants: %s\n", e.what());

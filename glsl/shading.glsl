@@ -167,60 +167,63 @@ bool es_shadowed(EsSurface s, vec3 toLight, float distanceToLight) {
 }
 
 // Reflected radiance from every light, with shadow rays. `key` decorrelates the area-light samples
-// of different pixels, samples, frames and bounces (deterministic for a given key).
+// of different pixels, samples, frames and bounces (deterministic for a given key). Every kind of
+// light reaches one shadow-ray call, so the any-hit traversal is inlined once and the lanes of a
+// SIMD vector run it together whatever light each is on (1.07–1.08× the frame against a call per
+// kind, docs/performance.md attempt 20).
 vec3 es_directLight(Material m, vec3 albedo, EsSurface s, vec3 toEye, uint key) {
     vec3 result = vec3(0.0f);
     uint lightCount = min(es_globals.counts.w, uint(es_lights.length()));
     for (uint i = 0u; i < lightCount; ++i) {
         Light light = es_lights[i];
-        if (light.type == ES_LIGHT_DIRECTIONAL) {
-            // intensity = irradiance on a surface facing the light.
-            vec3 toLight = -normalize(light.direction);
-            vec3 f = es_brdfCos(m, albedo, s, toEye, toLight);
-            if (f != vec3(0.0f) && !es_shadowed(s, toLight, 3.0e38f)) result += f * light.intensity;
-        } else if (light.type == ES_LIGHT_POINT || light.type == ES_LIGHT_SPOT) {
-            // intensity = radiant intensity; irradiance = I·cos θ / r² (cos θ inside es_brdfCos).
-            vec3 toLightVec = light.position - s.position;
-            float dist = length(toLightVec);
-            if (dist <= 0.0f) continue;
-            vec3 toLight = toLightVec / dist;
-            float cone = 1.0f;
-            if (light.type == ES_LIGHT_SPOT) {
-                float cosAxis = dot(-toLight, normalize(light.direction));
-                cone = (light.cosInner > light.cosOuter) ? smoothstep(light.cosOuter, light.cosInner, cosAxis)
-                                                          : step(light.cosOuter, cosAxis);
-            }
-            if (cone <= 0.0f) continue;
-            vec3 f = es_brdfCos(m, albedo, s, toEye, toLight);
-            if (f != vec3(0.0f) && !es_shadowed(s, toLight, dist))
-                result += f * light.intensity * (cone / (dist * dist));
-        } else if (light.type == ES_LIGHT_RECT) {
-            // intensity = emitted radiance L_e, one-sided towards `direction`. Irradiance by
-            // stratified area sampling: E ≈ Σ L_e·cos θ·cos θ_l·A / (r²·N) (pbrt-v4 §12.5 with
-            // the area-measure pdf 1/A), jittered per stratum from `key`.
-            uint count = clamp(light.samples, 1u, 256u);
-            uint cols = uint(ceil(sqrt(float(count))));
-            uint rows = (count + cols - 1u) / cols;
-            vec3 lightNormal = normalize(light.direction);
-            float area = length(cross(light.edgeU, light.edgeV));
-            vec3 sum = vec3(0.0f);
-            for (uint k = 0u; k < count; ++k) {
+        bool rect = light.type == ES_LIGHT_RECT;
+        uint count = rect ? clamp(light.samples, 1u, 256u) : 1u;
+        uint cols = uint(ceil(sqrt(float(count))));
+        uint rows = (count + cols - 1u) / cols;
+        vec3 lightNormal = normalize(light.direction);
+        float area = rect ? length(cross(light.edgeU, light.edgeV)) : 0.0f;
+        vec3 sum = vec3(0.0f);
+        for (uint k = 0u; k < count; ++k) {
+            // Where this light (sample) is seen from the surface, and what it delivers there.
+            // The same arithmetic, in the same order, as one branch per light type would do.
+            vec3 toLight;
+            float dist;
+            float factor; // irradiance ÷ intensity per unit BRDF·cos (rect lights: before the area weight)
+            if (light.type == ES_LIGHT_DIRECTIONAL) {
+                toLight = -lightNormal;
+                dist = 3.0e38f;
+                factor = 1.0f;
+            } else if (rect) {
                 uint h = es_hash2(key, i * 977u + k);
                 vec2 jitter = vec2(es_unitFloat(h), es_unitFloat(es_hash(h)));
                 vec2 ab = (vec2(float(k % cols), float(k / cols)) + jitter) / vec2(float(cols), float(rows));
-                vec3 q = light.position + ab.x * light.edgeU + ab.y * light.edgeV;
-                vec3 toLightVec = q - s.position;
+                vec3 toLightVec = light.position + ab.x * light.edgeU + ab.y * light.edgeV - s.position;
                 float dist2 = dot(toLightVec, toLightVec);
-                if (dist2 <= 0.0f) continue;
-                float dist = sqrt(dist2);
-                vec3 toLight = toLightVec / dist;
+                dist = sqrt(dist2);
+                toLight = toLightVec / dist;
                 float cosLight = dot(lightNormal, -toLight);
-                if (cosLight <= 0.0f) continue;
-                vec3 f = es_brdfCos(m, albedo, s, toEye, toLight);
-                if (f != vec3(0.0f) && !es_shadowed(s, toLight, dist)) sum += f * (cosLight / dist2);
+                factor = (dist2 > 0.0f && cosLight > 0.0f) ? cosLight / dist2 : 0.0f;
+            } else {
+                vec3 toLightVec = light.position - s.position;
+                dist = length(toLightVec);
+                toLight = toLightVec / dist;
+                float cone = 1.0f;
+                if (light.type == ES_LIGHT_SPOT) {
+                    float cosAxis = dot(-toLight, lightNormal);
+                    cone = (light.cosInner > light.cosOuter) ? smoothstep(light.cosOuter, light.cosInner, cosAxis)
+                                                              : step(light.cosOuter, cosAxis);
+                }
+                factor = (dist > 0.0f && cone > 0.0f) ? cone / (dist * dist) : 0.0f;
             }
-            result += sum * light.intensity * (area / float(count));
+            if (!(factor > 0.0f)) continue;
+            vec3 f = es_brdfCos(m, albedo, s, toEye, toLight);
+            // One shadow-ray site for every kind of light: the SIMD lanes trace together.
+            if (f != vec3(0.0f) && !es_shadowed(s, toLight, dist)) {
+                if (rect) sum += f * factor;
+                else result += f * light.intensity * factor;
+            }
         }
+        if (rect) result += sum * light.intensity * (area / float(count));
     }
     return result;
 }
@@ -237,83 +240,94 @@ struct EsPendingRay {
 // The radiance arriving along (origin, dir): Whitted's ray tree to `maxDepth` bounces.
 // `primary` is the primary ray's hit when the caller already has it (the G-buffer), else a hit
 // with hit == false and triangle == ES_INVALID_INDEX to trace; `havePrimary` says which.
-// `coneSpread` is the pixel's footprint angle (radians) for texture LOD.
+// `coneSpread` is the pixel's footprint angle (radians) for texture LOD. The ray being traced and
+// the branch that continues it (a mirror's reflection; glass's reflection, or its refraction when
+// there is no reflection) stay in registers; only the refraction waiting behind a reflection goes
+// on the private stack, which llvmpipe reads and writes per lane (1.05–1.06× the frame against
+// pushing and popping every ray, docs/performance.md attempt 21). The order of the tree, and so
+// every sum, is the same.
 vec3 es_whittedRadiance(vec3 origin, vec3 dir, bool havePrimary, EsHit primary, uint maxDepth,
                         float coneSpread, uint key) {
     EsPendingRay stack[ES_WHITTED_STACK];
-    int stackSize = 1;
-    stack[0] = EsPendingRay(origin, normalize(dir), vec3(1.0f), 0.0f, 0u);
+    int stackSize = 0;
+    EsPendingRay ray = EsPendingRay(origin, normalize(dir), vec3(1.0f), 0.0f, 0u);
     vec3 radiance = vec3(0.0f);
     bool first = true;
+    bool tracing = true;
 
-    while (stackSize > 0) {
-        stackSize -= 1;
-        EsPendingRay ray = stack[stackSize];
+    while (tracing) {
         EsHit hit = (first && havePrimary) ? primary : es_traceClosest(ray.origin, ray.dir, 3.0e38f);
         first = false;
         es_raysCast += 1u;
-        if (!hit.hit || hit.triangle >= uint(es_triVerts.length())) {
-            radiance += ray.throughput * es_skyRadiance(ray.dir);
-            continue;
-        }
-        float pathLength = ray.pathLength + hit.t;
-        EsSurface s = es_surfaceAt(hit, ray.origin, ray.dir, coneSpread * pathLength);
-        if (s.material == ES_INVALID_INDEX) continue;
-        Material m = es_materials[s.material];
-        bool twoSided = (m.flags & ES_MATERIAL_TWO_SIDED) != 0u;
-        bool dielectric = (m.flags & ES_MATERIAL_DIELECTRIC) != 0u;
-        // The back of a one-sided surface is black (glass has two sides by nature).
-        if (s.backFace && !twoSided && !dielectric) continue;
-
-        if ((m.flags & ES_MATERIAL_UNLIT) != 0u) {
-            radiance += ray.throughput * es_surfaceColour(m, s, m.emission);
-            continue;
-        }
-        radiance += ray.throughput * m.emission;
-        bool canBounce = ray.depth < maxDepth;
-        uint childDepth = ray.depth + 1u;
-
-        if ((m.flags & ES_MATERIAL_MIRROR) != 0u) {
-            vec3 throughput = ray.throughput * m.reflectance;
-            if (canBounce && max(throughput.r, max(throughput.g, throughput.b)) > ES_MIN_THROUGHPUT &&
-                stackSize < ES_WHITTED_STACK) {
-                stack[stackSize] = EsPendingRay(s.position + s.normal * s.offset, reflect(ray.dir, s.shadingNormal),
-                                                throughput, pathLength, childDepth);
-                stackSize += 1;
+        bool haveNext = false;
+        EsPendingRay next = ray;
+        do {
+            if (!hit.hit || hit.triangle >= uint(es_triVerts.length())) {
+                radiance += ray.throughput * es_skyRadiance(ray.dir);
+                break;
             }
-            continue;
-        }
-
-        if (dielectric) {
-            // Entering from the front: n_t / n_i = ior; leaving: 1 / ior.
-            float eta = s.backFace ? 1.0f / m.ior : m.ior;
-            float cosI = clamp(-dot(ray.dir, s.shadingNormal), 0.0f, 1.0f);
-            float fresnel = es_fresnelDielectric(cosI, eta);
-            vec3 reflected = ray.throughput * (fresnel * m.reflectance);
-            vec3 transmitted = ray.throughput * (1.0f - fresnel);
-            if (canBounce && max(transmitted.r, max(transmitted.g, transmitted.b)) > ES_MIN_THROUGHPUT &&
-                stackSize < ES_WHITTED_STACK) {
-                vec3 refracted = refract(ray.dir, s.shadingNormal, 1.0f / eta);
-                if (dot(refracted, refracted) > 0.0f) {
-                    stack[stackSize] = EsPendingRay(s.position - s.normal * s.offset, normalize(refracted),
-                                                    transmitted, pathLength, childDepth);
-                    stackSize += 1;
+            float pathLength = ray.pathLength + hit.t;
+            EsSurface s = es_surfaceAt(hit, ray.origin, ray.dir, coneSpread * pathLength);
+            if (s.material == ES_INVALID_INDEX) break;
+            Material m = es_materials[s.material];
+            bool twoSided = (m.flags & ES_MATERIAL_TWO_SIDED) != 0u;
+            bool dielectric = (m.flags & ES_MATERIAL_DIELECTRIC) != 0u;
+            if (s.backFace && !twoSided && !dielectric) break;
+            if ((m.flags & ES_MATERIAL_UNLIT) != 0u) {
+                radiance += ray.throughput * es_surfaceColour(m, s, m.emission);
+                break;
+            }
+            radiance += ray.throughput * m.emission;
+            bool canBounce = ray.depth < maxDepth;
+            uint childDepth = ray.depth + 1u;
+            if ((m.flags & ES_MATERIAL_MIRROR) != 0u) {
+                vec3 throughput = ray.throughput * m.reflectance;
+                if (canBounce && max(throughput.r, max(throughput.g, throughput.b)) > ES_MIN_THROUGHPUT) {
+                    next = EsPendingRay(s.position + s.normal * s.offset, reflect(ray.dir, s.shadingNormal), throughput,
+                                        pathLength, childDepth);
+                    haveNext = true;
                 }
+                break;
             }
-            if (canBounce && max(reflected.r, max(reflected.g, reflected.b)) > ES_MIN_THROUGHPUT &&
-                stackSize < ES_WHITTED_STACK) {
-                stack[stackSize] = EsPendingRay(s.position + s.normal * s.offset, reflect(ray.dir, s.shadingNormal),
-                                                reflected, pathLength, childDepth);
-                stackSize += 1;
+            if (dielectric) {
+                float eta = s.backFace ? 1.0f / m.ior : m.ior;
+                float cosI = clamp(-dot(ray.dir, s.shadingNormal), 0.0f, 1.0f);
+                float fresnel = es_fresnelDielectric(cosI, eta);
+                vec3 reflected = ray.throughput * (fresnel * m.reflectance);
+                vec3 transmitted = ray.throughput * (1.0f - fresnel);
+                if (canBounce && max(transmitted.r, max(transmitted.g, transmitted.b)) > ES_MIN_THROUGHPUT) {
+                    vec3 refracted = refract(ray.dir, s.shadingNormal, 1.0f / eta);
+                    if (dot(refracted, refracted) > 0.0f) {
+                        next = EsPendingRay(s.position - s.normal * s.offset, normalize(refracted), transmitted, pathLength,
+                                            childDepth);
+                        haveNext = true;
+                    }
+                }
+                if (canBounce && max(reflected.r, max(reflected.g, reflected.b)) > ES_MIN_THROUGHPUT) {
+                    // The reflection is traced first; the refraction waits on the stack.
+                    if (haveNext && stackSize < ES_WHITTED_STACK) {
+                        stack[stackSize] = next;
+                        stackSize += 1;
+                    }
+                    next = EsPendingRay(s.position + s.normal * s.offset, reflect(ray.dir, s.shadingNormal), reflected,
+                                        pathLength, childDepth);
+                    haveNext = true;
+                }
+                break;
             }
-            continue;
+            vec3 albedo = es_surfaceColour(m, s, m.diffuse);
+            vec3 toEye = -ray.dir;
+            vec3 local = albedo * es_globals.ambient.rgb + es_directLight(m, albedo, s, toEye, es_hash2(key, ray.depth));
+            radiance += ray.throughput * local;
+        } while (false);
+        if (haveNext) {
+            ray = next;
+        } else if (stackSize > 0) {
+            stackSize -= 1;
+            ray = stack[stackSize];
+        } else {
+            tracing = false;
         }
-
-        // Diffuse + Blinn-Phong: ambient plus every light's direct contribution.
-        vec3 albedo = es_surfaceColour(m, s, m.diffuse);
-        vec3 toEye = -ray.dir;
-        vec3 local = albedo * es_globals.ambient.rgb + es_directLight(m, albedo, s, toEye, es_hash2(key, ray.depth));
-        radiance += ray.throughput * local;
     }
     return radiance;
 }

@@ -72,7 +72,16 @@ vec3 es_traceEyeRay(EyeRay ray, ivec2 pixel, bool fromGBuffer, float coneSpread,
 void main() {
     uint groupsX = (uint(uImageSize.x) + uint(ES_TRACE_GROUP_SIZE) - 1u) / uint(ES_TRACE_GROUP_SIZE);
     uint group = uGroupFirst + gl_WorkGroupID.x;
-    ivec2 pixel = ivec2(group % groupsX, group / groupsX) * ES_TRACE_GROUP_SIZE + ivec2(gl_LocalInvocationID.xy);
+    // Invocation i of the tile's 64 takes pixel (x, y) with x = i bits 0, 1, 3 and y = i bits 2, 4,
+    // 5: each run of 8 invocations — the lanes of one SIMD vector on llvmpipe — is a 4 × 2 block
+    // rather than a row of 8, so its rays stay closer together (1.04–1.05× the frame,
+    // docs/performance.md attempt 22). Which pixel an invocation takes changes no pixel's value.
+#if ES_TRACE_GROUP_SIZE != 8
+#error "the 4 x 2 lane blocks below assume 8 x 8 tiles"
+#endif
+    uint lane = gl_LocalInvocationIndex;
+    ivec2 local = ivec2((lane & 3u) | ((lane >> 1u) & 4u), ((lane >> 2u) & 1u) | ((lane >> 3u) & 6u));
+    ivec2 pixel = ivec2(group % groupsX, group / groupsX) * ES_TRACE_GROUP_SIZE + local;
     if (pixel.x >= uImageSize.x || pixel.y >= uImageSize.y) return;
 
     EyeBlock eye = es_eye;

@@ -22,9 +22,9 @@ std::array<float, 256> srgbDecodeTable() {
 
 } // namespace
 
-RenderPrograms::RenderPrograms()
+RenderPrograms::RenderPrograms(const gl::Defines& traceDefines)
     : gbuffer(gl::buildProgram({{GL_VERTEX_SHADER, "gbuffer.vert"}, {GL_FRAGMENT_SHADER, "gbuffer.frag"}})),
-      trace(gl::buildProgram({{GL_COMPUTE_SHADER, "trace.comp"}})),
+      trace(gl::buildProgram({{GL_COMPUTE_SHADER, "trace.comp"}}, traceDefines)),
       colour(gl::buildProgram({{GL_VERTEX_SHADER, "fullscreen.vert"}, {GL_FRAGMENT_SHADER, "colour.frag"}})),
       emptyVao(gl::makeVertexArray()) {
     const std::array<float, 256> table = srgbDecodeTable();

@@ -5,13 +5,15 @@
 #pragma once
 
 #include "gl/objects.h"
+#include "gl/shader.h"
 
 namespace eyesim::render {
 
 struct RenderPrograms {
     // Compiles and links the programs (a GL 4.5 context must be current); throws
-    // std::runtime_error with the driver's log on a shader error.
-    RenderPrograms();
+    // std::runtime_error with the driver's log on a shader error. `traceDefines` are extra
+    // #defines for trace.comp: shader variants for A/B measurements (bench/trace_variants.cpp).
+    explicit RenderPrograms(const gl::Defines& traceDefines = {});
 
     gl::Program gbuffer;     // gbuffer.vert + gbuffer.frag
     gl::Program trace;       // trace.comp
