@@ -14,6 +14,9 @@
 # EYESIM_GPU_BENCH_SMALL=1  the bench's quick size and 192×108 frames: the dry run for CPU machines
 # EYESIM_GPU_BENCH_BUILD    the build folder (default build-gpu-bench)
 # EYESIM_GPU_BENCH_SKIP_DEPS=1  do not run scripts/install-deps.sh (packages already there)
+# EYESIM_GPU_BENCH_EYESIM   a CLI already built (e.g. /opt/eyesim/bin/eyesim-run from
+#                           scripts/gpu-bundle-unpack.sh on a bare, offline GPU machine): no
+#                           install, no build
 # EYESIM_GPU_BENCH_SECONDS  the whole run's budget (default 480); EYESIM_GPU_BENCH_BUILD_SECONDS the
 #                           build's share (default 300) — raise both on a small CPU machine
 set -euo pipefail
@@ -35,19 +38,25 @@ left() {
   echo $((rest < $1 ? rest : $1))
 }
 
-if [ "${EYESIM_GPU_BENCH_SKIP_DEPS:-0}" != 1 ]; then
-  say "installing what is missing"
-  timeout "$(left 240)" scripts/install-deps.sh >>"$log" 2>&1
-fi
-
-say "configuring and building the CLI (Release)"
 jobs=$(nproc)
-launcher=()
-command -v ccache >/dev/null 2>&1 && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
-timeout "$(left "${EYESIM_GPU_BENCH_BUILD_SECONDS:-300}")" cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DEYESIM_BUILD_TESTS=OFF \
-  -DEYESIM_BUILD_BENCH=OFF "${launcher[@]}" >>"$log" 2>&1
-timeout "$(left "${EYESIM_GPU_BENCH_BUILD_SECONDS:-300}")" ninja -C "$build" -j "$jobs" eyesim >>"$log" 2>&1
-eyesim="$build/app/cli/eyesim"
+if [ -n "${EYESIM_GPU_BENCH_EYESIM:-}" ]; then
+  eyesim=$EYESIM_GPU_BENCH_EYESIM
+  [ -x "$eyesim" ] || { say "EYESIM_GPU_BENCH_EYESIM: $eyesim is not an executable"; exit 2; }
+  say "using the CLI at $eyesim (no install, no build)"
+else
+  if [ "${EYESIM_GPU_BENCH_SKIP_DEPS:-0}" != 1 ]; then
+    say "installing what is missing"
+    timeout "$(left 240)" scripts/install-deps.sh >>"$log" 2>&1
+  fi
+
+  say "configuring and building the CLI (Release)"
+  launcher=()
+  command -v ccache >/dev/null 2>&1 && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
+  timeout "$(left "${EYESIM_GPU_BENCH_BUILD_SECONDS:-300}")" cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DEYESIM_BUILD_TESTS=OFF \
+    -DEYESIM_BUILD_BENCH=OFF "${launcher[@]}" >>"$log" 2>&1
+  timeout "$(left "${EYESIM_GPU_BENCH_BUILD_SECONDS:-300}")" ninja -C "$build" -j "$jobs" eyesim >>"$log" 2>&1
+  eyesim="$build/app/cli/eyesim"
+fi
 
 if [ "${EYESIM_GPU_BENCH_SMALL:-0}" = 1 ]; then
   size=(--quick --frame 192x108x17 --frame 192x108x65)
