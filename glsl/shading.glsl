@@ -237,97 +237,117 @@ struct EsPendingRay {
     uint depth;      // 0 = primary
 };
 
-// The radiance arriving along (origin, dir): Whitted's ray tree to `maxDepth` bounces.
-// `primary` is the primary ray's hit when the caller already has it (the G-buffer), else a hit
-// with hit == false and triangle == ES_INVALID_INDEX to trace; `havePrimary` says which.
-// `coneSpread` is the pixel's footprint angle (radians) for texture LOD. The ray being traced and
-// the branch that continues it (a mirror's reflection; glass's reflection, or its refraction when
-// there is no reflection) stay in registers; only the refraction waiting behind a reflection goes
-// on the private stack, which llvmpipe reads and writes per lane (1.05–1.06× the frame against
-// pushing and popping every ray, docs/performance.md attempt 21). The order of the tree, and so
-// every sum, is the same.
+// The ray tree's pending rays: the refractions waiting behind glass's reflections (private to
+// the invocation, like every global; es_whittedStep pushes and pops, whoever starts a tree
+// empties it).
+EsPendingRay es_treeStack[ES_WHITTED_STACK];
+int es_treeStackSize = 0;
+
+// One step of Whitted's ray tree to `maxDepth` bounces: adds what `ray`, which met `hit` (traced
+// by the caller, or the G-buffer's), contributes to `radiance`, then sets `ray` to the next ray of
+// the tree and returns true, or returns false when the tree is done. `coneSpread` is the pixel's
+// footprint angle (radians) for texture LOD; `key` decorrelates area-light samples. The branch
+// that continues a ray (a mirror's reflection; glass's reflection, or its refraction when there is
+// no reflection) stays in registers; only the refraction waiting behind a reflection goes on
+// es_treeStack, which llvmpipe reads and writes per lane (1.05–1.06× the frame against pushing
+// and popping every ray, docs/performance.md attempt 21).
+bool es_whittedStep(inout EsPendingRay ray, inout vec3 radiance, EsHit hit, uint maxDepth, float coneSpread, uint key) {
+    bool haveNext = false;
+    EsPendingRay next = ray;
+    do {
+        if (!hit.hit || hit.triangle >= uint(es_triVerts.length())) {
+            radiance += ray.throughput * es_skyRadiance(ray.dir);
+            break;
+        }
+        float pathLength = ray.pathLength + hit.t;
+        EsSurface s = es_surfaceAt(hit, ray.origin, ray.dir, coneSpread * pathLength);
+        if (s.material == ES_INVALID_INDEX) break;
+        Material m = es_materials[s.material];
+        bool twoSided = (m.flags & ES_MATERIAL_TWO_SIDED) != 0u;
+        bool dielectric = (m.flags & ES_MATERIAL_DIELECTRIC) != 0u;
+        // The back of a one-sided surface is black (glass has two sides by nature).
+        if (s.backFace && !twoSided && !dielectric) break;
+        if ((m.flags & ES_MATERIAL_UNLIT) != 0u) {
+            radiance += ray.throughput * es_surfaceColour(m, s, m.emission);
+            break;
+        }
+        radiance += ray.throughput * m.emission;
+        bool canBounce = ray.depth < maxDepth;
+        uint childDepth = ray.depth + 1u;
+        if ((m.flags & ES_MATERIAL_MIRROR) != 0u) {
+            vec3 throughput = ray.throughput * m.reflectance;
+            if (canBounce && max(throughput.r, max(throughput.g, throughput.b)) > ES_MIN_THROUGHPUT) {
+                next = EsPendingRay(s.position + s.normal * s.offset, reflect(ray.dir, s.shadingNormal), throughput,
+                                    pathLength, childDepth);
+                haveNext = true;
+            }
+            break;
+        }
+        if (dielectric) {
+            // Entering from the front: n_t / n_i = ior; leaving: 1 / ior.
+            float eta = s.backFace ? 1.0f / m.ior : m.ior;
+            float cosI = clamp(-dot(ray.dir, s.shadingNormal), 0.0f, 1.0f);
+            float fresnel = es_fresnelDielectric(cosI, eta);
+            vec3 reflected = ray.throughput * (fresnel * m.reflectance);
+            vec3 transmitted = ray.throughput * (1.0f - fresnel);
+            if (canBounce && max(transmitted.r, max(transmitted.g, transmitted.b)) > ES_MIN_THROUGHPUT) {
+                vec3 refracted = refract(ray.dir, s.shadingNormal, 1.0f / eta);
+                if (dot(refracted, refracted) > 0.0f) {
+                    next = EsPendingRay(s.position - s.normal * s.offset, normalize(refracted), transmitted, pathLength,
+                                        childDepth);
+                    haveNext = true;
+                }
+            }
+            if (canBounce && max(reflected.r, max(reflected.g, reflected.b)) > ES_MIN_THROUGHPUT) {
+                // The reflection is traced first; the refraction waits on the stack.
+                if (haveNext && es_treeStackSize < ES_WHITTED_STACK) {
+                    es_treeStack[es_treeStackSize] = next;
+                    es_treeStackSize += 1;
+                }
+                next = EsPendingRay(s.position + s.normal * s.offset, reflect(ray.dir, s.shadingNormal), reflected,
+                                    pathLength, childDepth);
+                haveNext = true;
+            }
+            break;
+        }
+        // Diffuse + Blinn-Phong: ambient plus every light's direct contribution.
+        vec3 albedo = es_surfaceColour(m, s, m.diffuse);
+        vec3 toEye = -ray.dir;
+        vec3 local = albedo * es_globals.ambient.rgb + es_directLight(m, albedo, s, toEye, es_hash2(key, ray.depth));
+        radiance += ray.throughput * local;
+    } while (false);
+    if (haveNext) {
+        ray = next;
+        return true;
+    }
+    if (es_treeStackSize > 0) {
+        es_treeStackSize -= 1;
+        ray = es_treeStack[es_treeStackSize];
+        return true;
+    }
+    return false;
+}
+
+// The first ray of a tree along (origin, dir).
+EsPendingRay es_treeRoot(vec3 origin, vec3 dir) {
+    es_treeStackSize = 0;
+    return EsPendingRay(origin, normalize(dir), vec3(1.0f), 0.0f, 0u);
+}
+
+// The radiance arriving along (origin, dir): the whole tree of es_whittedStep. `primary` is the
+// primary ray's hit when the caller already has it (the G-buffer), else a hit with hit == false
+// and triangle == ES_INVALID_INDEX to trace; `havePrimary` says which.
 vec3 es_whittedRadiance(vec3 origin, vec3 dir, bool havePrimary, EsHit primary, uint maxDepth,
                         float coneSpread, uint key) {
-    EsPendingRay stack[ES_WHITTED_STACK];
-    int stackSize = 0;
-    EsPendingRay ray = EsPendingRay(origin, normalize(dir), vec3(1.0f), 0.0f, 0u);
+    EsPendingRay ray = es_treeRoot(origin, dir);
     vec3 radiance = vec3(0.0f);
-    bool first = true;
-    bool tracing = true;
-
-    while (tracing) {
-        EsHit hit = (first && havePrimary) ? primary : es_traceClosest(ray.origin, ray.dir, 3.0e38f);
-        first = false;
+    bool usePrimary = havePrimary;
+    bool more = true;
+    while (more) {
+        EsHit hit = usePrimary ? primary : es_traceClosest(ray.origin, ray.dir, 3.0e38f);
+        usePrimary = false;
         es_raysCast += 1u;
-        bool haveNext = false;
-        EsPendingRay next = ray;
-        do {
-            if (!hit.hit || hit.triangle >= uint(es_triVerts.length())) {
-                radiance += ray.throughput * es_skyRadiance(ray.dir);
-                break;
-            }
-            float pathLength = ray.pathLength + hit.t;
-            EsSurface s = es_surfaceAt(hit, ray.origin, ray.dir, coneSpread * pathLength);
-            if (s.material == ES_INVALID_INDEX) break;
-            Material m = es_materials[s.material];
-            bool twoSided = (m.flags & ES_MATERIAL_TWO_SIDED) != 0u;
-            bool dielectric = (m.flags & ES_MATERIAL_DIELECTRIC) != 0u;
-            if (s.backFace && !twoSided && !dielectric) break;
-            if ((m.flags & ES_MATERIAL_UNLIT) != 0u) {
-                radiance += ray.throughput * es_surfaceColour(m, s, m.emission);
-                break;
-            }
-            radiance += ray.throughput * m.emission;
-            bool canBounce = ray.depth < maxDepth;
-            uint childDepth = ray.depth + 1u;
-            if ((m.flags & ES_MATERIAL_MIRROR) != 0u) {
-                vec3 throughput = ray.throughput * m.reflectance;
-                if (canBounce && max(throughput.r, max(throughput.g, throughput.b)) > ES_MIN_THROUGHPUT) {
-                    next = EsPendingRay(s.position + s.normal * s.offset, reflect(ray.dir, s.shadingNormal), throughput,
-                                        pathLength, childDepth);
-                    haveNext = true;
-                }
-                break;
-            }
-            if (dielectric) {
-                float eta = s.backFace ? 1.0f / m.ior : m.ior;
-                float cosI = clamp(-dot(ray.dir, s.shadingNormal), 0.0f, 1.0f);
-                float fresnel = es_fresnelDielectric(cosI, eta);
-                vec3 reflected = ray.throughput * (fresnel * m.reflectance);
-                vec3 transmitted = ray.throughput * (1.0f - fresnel);
-                if (canBounce && max(transmitted.r, max(transmitted.g, transmitted.b)) > ES_MIN_THROUGHPUT) {
-                    vec3 refracted = refract(ray.dir, s.shadingNormal, 1.0f / eta);
-                    if (dot(refracted, refracted) > 0.0f) {
-                        next = EsPendingRay(s.position - s.normal * s.offset, normalize(refracted), transmitted, pathLength,
-                                            childDepth);
-                        haveNext = true;
-                    }
-                }
-                if (canBounce && max(reflected.r, max(reflected.g, reflected.b)) > ES_MIN_THROUGHPUT) {
-                    // The reflection is traced first; the refraction waits on the stack.
-                    if (haveNext && stackSize < ES_WHITTED_STACK) {
-                        stack[stackSize] = next;
-                        stackSize += 1;
-                    }
-                    next = EsPendingRay(s.position + s.normal * s.offset, reflect(ray.dir, s.shadingNormal), reflected,
-                                        pathLength, childDepth);
-                    haveNext = true;
-                }
-                break;
-            }
-            vec3 albedo = es_surfaceColour(m, s, m.diffuse);
-            vec3 toEye = -ray.dir;
-            vec3 local = albedo * es_globals.ambient.rgb + es_directLight(m, albedo, s, toEye, es_hash2(key, ray.depth));
-            radiance += ray.throughput * local;
-        } while (false);
-        if (haveNext) {
-            ray = next;
-        } else if (stackSize > 0) {
-            stackSize -= 1;
-            ray = stack[stackSize];
-        } else {
-            tracing = false;
-        }
+        more = es_whittedStep(ray, radiance, hit, maxDepth, coneSpread, key);
     }
     return radiance;
 }

@@ -97,17 +97,56 @@ void main() {
     } else {
         bool noLens = eye.lens == vec4(0.0f) && eye.design.x == ES_SPECTACLE_SINGLE;
         uint bands = max(min(eye.frame.w, uint(ES_MAX_LCA_BANDS)), 1u);
-        for (uint k = uSampleRange.x; k < uSampleRange.y; ++k) {
-            EyeSample pupilSample = es_eyeSample(eye, k);
-            bool chiefRay = eye.sampling.x == ES_SAMPLER_PAPER && k == 0u && noLens && pupilSample.gradW == vec2(0.0f);
-            uint key = es_hash2(pixelKey, k);
-            vec3 radiance = vec3(0.0f);
-            for (uint b = 0u; b < bands; ++b) {
-                EyeRay ray = es_eyeRayForSample(eye, chief, pupilSample, b);
-                vec3 bandWeight = (b < eye.frame.w) ? eye.lcaBands[b].yzw : vec3(1.0f);
-                radiance += bandWeight * es_traceEyeRay(ray, pixel, chiefRay, coneSpread, key);
+        // One flat loop over the pixel's samples k, their LCA bands b and each eye ray's tree, one
+        // traced ray per pass: a lane whose tree ended (sky, a diffuse hit) starts its next eye ray
+        // at once instead of idling until the other lanes of its SIMD vector finish theirs
+        // (1.15–1.37× the frame on llvmpipe, docs/performance.md attempt 24). Each pixel's rays
+        // and sums run in the same order as nested loops would run them.
+        uint k = uSampleRange.x;
+        uint b = 0u;
+        bool working = k < uSampleRange.y;
+        bool start = true;
+        EyeSample pupilSample;
+        bool chiefRay = false;
+        uint key = 0u;
+        vec3 bandWeight = vec3(0.0f);
+        vec3 radiance = vec3(0.0f);
+        vec3 treeRadiance = vec3(0.0f);
+        EsPendingRay ray;
+        bool usePrimary = false;
+        EsHit primary = EsHit(3.0e38f, ES_INVALID_INDEX, 0.0f, 0.0f, false);
+        while (working) {
+            if (start) {
+                start = false;
+                if (b == 0u) {
+                    pupilSample = es_eyeSample(eye, k);
+                    chiefRay = eye.sampling.x == ES_SAMPLER_PAPER && k == 0u && noLens && pupilSample.gradW == vec2(0.0f);
+                    key = es_hash2(pixelKey, k);
+                }
+                EyeRay eyeRay = es_eyeRayForSample(eye, chief, pupilSample, b);
+                bandWeight = (b < eye.frame.w) ? eye.lcaBands[b].yzw : vec3(1.0f);
+                vec3 origin = (uEyeToWorld * vec4(eyeRay.origin, 1.0f)).xyz;
+                vec3 dir = normalize(mat3(uEyeToWorld) * eyeRay.direction);
+                usePrimary = false;
+                primary = EsHit(3.0e38f, ES_INVALID_INDEX, 0.0f, 0.0f, false);
+                if (chiefRay) primary = es_gbufferHit(pixel, origin, dir, usePrimary);
+                ray = es_treeRoot(origin, dir);
             }
-            sum += vec4((pupilSample.weight * pupilSample.transmission) * radiance, pupilSample.weight);
+            EsHit hit = usePrimary ? primary : es_traceClosest(ray.origin, ray.dir, 3.0e38f);
+            usePrimary = false;
+            es_raysCast += 1u;
+            if (es_whittedStep(ray, treeRadiance, hit, uMaxDepth, coneSpread, key)) continue;
+            radiance += bandWeight * treeRadiance;
+            treeRadiance = vec3(0.0f);
+            start = true;
+            b += 1u;
+            if (b == bands) {
+                sum += vec4((pupilSample.weight * pupilSample.transmission) * radiance, pupilSample.weight);
+                radiance = vec3(0.0f);
+                b = 0u;
+                k += 1u;
+                working = k < uSampleRange.y;
+            }
         }
     }
     imageStore(uAccumulation, pixel, imageLoad(uAccumulation, pixel) + sum);
