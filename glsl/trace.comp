@@ -84,6 +84,20 @@ ivec2 es_tilePixel(uint t) {
 
 shared vec4 es_partial[64][8]; // [tile pixel][sample lane]: each lane's sum over its samples
 
+// What every ray of a pixel shares: its chief ray's slope, its footprint angle along that ray
+// (d(atan t) = dt / (1 + t²), for texture LOD) and the key that decorrelates its samples.
+struct EsPixel {
+    vec2 chief;
+    float coneSpread;
+    uint key;
+};
+
+EsPixel es_pixelSetup(EyeBlock eye, ivec2 pixel) {
+    vec2 chief = es_chiefSlope(eye.retina, vec2(pixel) + vec2(0.5f));
+    return EsPixel(chief, abs(eye.retina.x) / (1.0f + dot(chief, chief)),
+                   es_hash2(uint(pixel.x) + uint(pixel.y) * uint(uImageSize.x), es_hash2(eye.frame.x, eye.frame.y)));
+}
+
 void main() {
     uint groupsX = (uint(uImageSize.x) + uint(ES_TRACE_GROUP_SIZE) - 1u) / uint(ES_TRACE_GROUP_SIZE);
     uint group = uGroupFirst + gl_WorkGroupID.x;
@@ -93,11 +107,9 @@ void main() {
     if (uMode == ES_TRACE_PINHOLE) {
         ivec2 pixel = tile + es_tilePixel(inv);
         if (pixel.x >= uImageSize.x || pixel.y >= uImageSize.y) return;
-        vec2 chief = es_chiefSlope(eye.retina, vec2(pixel) + vec2(0.5f));
-        float coneSpread = abs(eye.retina.x) / (1.0f + dot(chief, chief));
-        uint pixelKey = es_hash2(uint(pixel.x) + uint(pixel.y) * uint(uImageSize.x), es_hash2(eye.frame.x, eye.frame.y));
-        EyeRay ray = EyeRay(vec3(0.0f), normalize(vec3(chief, -1.0f)), 1.0f);
-        vec4 sum = vec4(es_traceEyeRay(ray, pixel, true, coneSpread, pixelKey), 1.0f);
+        EsPixel px = es_pixelSetup(eye, pixel);
+        EyeRay ray = EyeRay(vec3(0.0f), normalize(vec3(px.chief, -1.0f)), 1.0f);
+        vec4 sum = vec4(es_traceEyeRay(ray, pixel, true, px.coneSpread, px.key), 1.0f);
         imageStore(uAccumulation, pixel, imageLoad(uAccumulation, pixel) + sum);
         if (uCountRays != 0u) atomicAdd(es_rayCounter, es_raysCast);
         return;
@@ -125,9 +137,7 @@ void main() {
     uint current = ES_INVALID_INDEX; // the tile pixel whose sum `partial` holds
     bool inBounds = false;
     ivec2 pixel = ivec2(0);
-    vec2 chief = vec2(0.0f);
-    float coneSpread = 0.0f;
-    uint pixelKey = 0u;
+    EsPixel px = EsPixel(vec2(0.0f), 0.0f, 0u);
     uint k = 0u;
     uint b = 0u;
     bool itemStart = true;
@@ -152,9 +162,7 @@ void main() {
                 current = t;
                 pixel = tile + es_tilePixel(t);
                 inBounds = pixel.x < uImageSize.x && pixel.y < uImageSize.y;
-                chief = es_chiefSlope(eye.retina, vec2(pixel) + vec2(0.5f));
-                coneSpread = abs(eye.retina.x) / (1.0f + dot(chief, chief));
-                pixelKey = es_hash2(uint(pixel.x) + uint(pixel.y) * uint(uImageSize.x), es_hash2(eye.frame.x, eye.frame.y));
+                px = es_pixelSetup(eye, pixel);
             }
             if (!inBounds) {
                 item += 8u;
@@ -170,9 +178,9 @@ void main() {
             if (b == 0u) {
                 pupilSample = es_eyeSample(eye, k);
                 chiefRay = eye.sampling.x == ES_SAMPLER_PAPER && k == 0u && noLens && pupilSample.gradW == vec2(0.0f);
-                key = es_hash2(pixelKey, k);
+                key = es_hash2(px.key, k);
             }
-            EyeRay eyeRay = es_eyeRayForSample(eye, chief, pupilSample, b);
+            EyeRay eyeRay = es_eyeRayForSample(eye, px.chief, pupilSample, b);
             bandWeight = (b < eye.frame.w) ? eye.lcaBands[b].yzw : vec3(1.0f);
             vec3 origin = (uEyeToWorld * vec4(eyeRay.origin, 1.0f)).xyz;
             vec3 dir = normalize(mat3(uEyeToWorld) * eyeRay.direction);
@@ -184,7 +192,7 @@ void main() {
         EsHit hit = usePrimary ? primary : es_traceClosest(ray.origin, ray.dir, 3.0e38f);
         usePrimary = false;
         es_raysCast += 1u;
-        if (es_whittedStep(ray, treeRadiance, hit, uMaxDepth, coneSpread, key)) continue;
+        if (es_whittedStep(ray, treeRadiance, hit, uMaxDepth, px.coneSpread, key)) continue;
         radiance += bandWeight * treeRadiance;
         treeRadiance = vec3(0.0f);
         start = true;
