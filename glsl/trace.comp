@@ -45,8 +45,9 @@ layout(std430, binding = ES_BINDING_RAY_COUNTER) restrict buffer EsRayCounter {
 };
 
 // The primary hit of the chief ray from the G-buffer: the rasterised triangle, intersected exactly
-// (so t, u, v are the traversal's). `found` is false when the rasteriser saw nothing (sky), or
-// when the exact test misses by rounding on an edge: the caller then traverses.
+// (so t, u, v are the traversal's). `valid` is true with a miss when the rasteriser saw nothing
+// (sky), and false when the triangle index is out of range or the exact test misses by rounding
+// on an edge: the caller then traverses.
 EsHit es_gbufferHit(ivec2 pixel, vec3 origin, vec3 dir, out bool valid) {
     uint id = imageLoad(uGBufferIds, pixel).x;
     valid = true;
