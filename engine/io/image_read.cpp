@@ -7,11 +7,12 @@
 #include <memory>
 #include <vector>
 
-#include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 
 #include "core/error.h"
 #include "core/message_text.h"
+#include "io/image_length_check.h"
+#include "io/memory_reader.h"
 #include "io/quiet_stderr.h"
 
 namespace eyesim::io {
@@ -224,6 +225,8 @@ Image8 readImage(const std::filesystem::path& path, int maxSidePx) {
     std::error_code ec;
     if (!std::filesystem::exists(path, ec)) throw InputError(name + ": no such file");
     if (!std::filesystem::is_regular_file(path, ec)) throw InputError(name + ": not a regular file");
+    if (const std::string problem = imageFileLengthProblem(path); !problem.empty())
+        throw InputError(name + ": cannot read image: " + problem);
     const OIIO::ImageSpec config = readConfig();
     const QuietStderr quiet;
     auto in = OIIO::ImageInput::open(path.string(), &config);
@@ -239,7 +242,9 @@ Image8 readImageFromMemory(std::span<const std::uint8_t> bytes, const std::strin
         throw InputError(name + ": unrecognised image encoding" +
                          (mimeType.empty() ? std::string() : " (mimeType " + quotedText(mimeType) + ")") +
                          "; PNG, JPEG, BMP, TIFF and EXR are supported");
-    OIIO::Filesystem::IOMemReader reader(bytes.data(), bytes.size());
+    if (const std::string problem = imageLengthProblem(bytes); !problem.empty())
+        throw InputError(name + ": cannot decode image: " + problem);
+    MemoryReader reader(bytes);
     OIIO::ImageSpec config = readConfig();
     // With a config, OIIO's decoders take the proxy from the config rather than the argument.
     void* proxy = &reader;

@@ -9,6 +9,7 @@
 #include <OpenImageIO/imageio.h>
 
 #include "core/field_error.h"
+#include "io/image_length_check.h"
 
 namespace eyesim::io {
 namespace {
@@ -129,6 +130,8 @@ void writeExr(const std::filesystem::path& path, int width, int height, std::spa
 }
 
 ImageMetadata readImageMetadata(const std::filesystem::path& path) {
+    if (const std::string problem = imageFileLengthProblem(path); !problem.empty())
+        throw InputError("cannot read '" + path.string() + "': " + problem);
     auto in = OIIO::ImageInput::open(path.string());
     if (!in) throw InputError("cannot read '" + path.string() + "': " + OIIO::geterror());
     ImageMetadata result;

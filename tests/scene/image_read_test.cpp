@@ -1,9 +1,18 @@
 // Image reading: 8/16-bit and float inputs to RGBA8 sRGB (IEC 61966-2-1 encode for linear
 // float), channel expansion, in-memory decoding, and refusal of missing, undecodable,
-// truncated or oversized files (the size from the header, before pixels are allocated).
+// truncated or oversized files (the size from the header, before pixels are allocated), and
+// of PNG chunks and OpenEXR attributes whose declared lengths run past the end of the file
+// (io/image_length_check.h), and in-memory files whose tables point past their end
+// (io/memory_reader.h).
+#include <algorithm>
+#include <span>
+#include <string>
+
 #include <gtest/gtest.h>
 
+#include "io/image_length_check.h"
 #include "io/image_read.h"
+#include "io/memory_reader.h"
 #include "test_files.h"
 
 namespace eyesim::io {
@@ -126,6 +135,127 @@ TEST(ImageReadErrors, MissingUndecodableAndTruncated) {
               std::string::npos);
     EXPECT_NE(inputErrorOf([&] { (void)readImageFromMemory(std::vector<std::uint8_t>{}, "blob"); }).find("blob: image data is empty"),
               std::string::npos);
+}
+
+// A block declaring more bytes than the file holds is refused before the decoder reads it:
+// OpenEXR 3.1 and libpng 1.6 would allocate and read the declared size first (seconds and GBs
+// for a 2 GB claim). The length fields are found here from the published formats.
+std::vector<std::uint8_t> withBe32(std::vector<std::uint8_t> bytes, std::size_t at, std::uint32_t v) {
+    for (int i = 0; i < 4; ++i) bytes[at + static_cast<std::size_t>(i)] = static_cast<std::uint8_t>(v >> (24 - 8 * i));
+    return bytes;
+}
+std::vector<std::uint8_t> withLe32(std::vector<std::uint8_t> bytes, std::size_t at, std::uint32_t v) {
+    for (int i = 0; i < 4; ++i) bytes[at + static_cast<std::size_t>(i)] = static_cast<std::uint8_t>(v >> (8 * i));
+    return bytes;
+}
+std::size_t find(const std::vector<std::uint8_t>& bytes, const std::string& key) {
+    const auto at = std::search(bytes.begin(), bytes.end(), key.begin(), key.end());
+    return at == bytes.end() ? std::string::npos : static_cast<std::size_t>(at - bytes.begin());
+}
+
+TEST(ImageReadErrors, ExrAttributeLongerThanTheFileIsRefused) {
+    TempDir dir;
+    test::writeImage(dir / "ok.exr", 4, 2, 4, std::vector<float>(4 * 2 * 4, 0.25f), OIIO::TypeDesc::FLOAT);
+    const std::vector<std::uint8_t> good = test::readBytes(dir / "ok.exr");
+    EXPECT_EQ(imageLengthProblem(good), "");
+    EXPECT_EQ(imageFileLengthProblem(dir / "ok.exr"), "");
+
+    // An attribute: its name, its type name, a 32-bit little-endian size, the value.
+    const std::string key = std::string("channels") + '\0' + "chlist" + '\0';
+    const std::size_t nameAt = find(good, key);
+    ASSERT_NE(nameAt, std::string::npos);
+    const std::size_t sizeAt = nameAt + key.size();
+    const std::size_t after = good.size() - (sizeAt + 4);
+    const std::string tooLong = "OpenEXR header attribute \"channels\" at byte " + std::to_string(nameAt) +
+                                " declares 2147483632 bytes, but the file has " + std::to_string(after) +
+                                " bytes after its size";
+    const auto longFile = test::writeBytes(dir / "long.exr", withLe32(good, sizeAt, 0x7FFFFFF0u));
+    EXPECT_EQ(inputErrorOf([&] { (void)readImage(longFile); }), longFile.string() + ": cannot read image: " + tooLong);
+    EXPECT_EQ(inputErrorOf([&] { (void)readImageFromMemory(withLe32(good, sizeAt, 0x7FFFFFF0u), "blob"); }),
+              "blob: cannot decode image: " + tooLong);
+    // One byte more than the file holds is refused; exactly what it holds passes this check.
+    EXPECT_NE(imageLengthProblem(withLe32(good, sizeAt, static_cast<std::uint32_t>(after + 1))), "");
+    EXPECT_EQ(imageLengthProblem(withLe32(good, sizeAt, static_cast<std::uint32_t>(after))), "");
+    EXPECT_NE(imageLengthProblem(withLe32(good, sizeAt, 0xFFFFFFFFu)).find("declares -1 bytes"), std::string::npos);
+}
+
+TEST(ImageReadErrors, PngChunkLongerThanTheFileIsRefused) {
+    TempDir dir;
+    std::vector<std::uint8_t> px(8 * 8 * 3, 90);
+    test::writeImage(dir / "ok.png", 8, 8, 3, px, OIIO::TypeDesc::UINT8);
+    const std::vector<std::uint8_t> good = test::readBytes(dir / "ok.png");
+    EXPECT_EQ(imageLengthProblem(good), "");
+    EXPECT_EQ(imageFileLengthProblem(dir / "ok.png"), "");
+
+    // A chunk: a 32-bit big-endian length, the type, the data, a CRC. The IDAT's length field
+    // is the 4 bytes before its type.
+    const std::size_t typeAt = find(good, "IDAT");
+    ASSERT_NE(typeAt, std::string::npos);
+    const std::size_t lengthAt = typeAt - 4;
+    const std::size_t after = good.size() - (lengthAt + 8);
+    const std::string tooLong = "PNG chunk \"IDAT\" at byte " + std::to_string(lengthAt) +
+                                " declares 1862271040 bytes, but the file has " + std::to_string(after) +
+                                " bytes after its header (with its 4-byte CRC)";
+    const auto longFile = test::writeBytes(dir / "long.png", withBe32(good, lengthAt, 0x6F000040u));
+    EXPECT_EQ(inputErrorOf([&] { (void)readImage(longFile); }), longFile.string() + ": cannot read image: " + tooLong);
+    EXPECT_EQ(inputErrorOf([&] { (void)readImageFromMemory(withBe32(good, lengthAt, 0x6F000040u), "blob"); }),
+              "blob: cannot decode image: " + tooLong);
+    // Data and CRC must fit: length = after − 4 fits exactly, one more does not; over 2^31 − 1
+    // is refused whatever the file size (PNG's limit).
+    EXPECT_EQ(imageLengthProblem(withBe32(good, lengthAt, static_cast<std::uint32_t>(after - 4))), "");
+    EXPECT_NE(imageLengthProblem(withBe32(good, lengthAt, static_cast<std::uint32_t>(after - 3))), "");
+    EXPECT_NE(imageLengthProblem(withBe32(good, lengthAt, 0x80000000u)).find("declares 2147483648 bytes"), std::string::npos);
+    // Other formats are the decoder's business.
+    EXPECT_EQ(imageLengthProblem(std::vector<std::uint8_t>{'B', 'M', 0, 0, 0, 0, 0, 0, 0, 0}), "");
+}
+
+// Reads of an in-memory file stop at its end, wherever they start (OpenImageIO 2.4's own
+// IOMemReader copies from beyond the buffer for an offset past the end).
+TEST(ImageReadErrors, MemoryReaderNeverReadsPastTheEnd) {
+    const std::vector<std::uint8_t> bytes{1, 2, 3, 4, 5};
+    MemoryReader reader(bytes);
+    std::vector<std::uint8_t> out(8, 0xEE);
+    EXPECT_EQ(reader.pread(out.data(), 8, 3), 2u);
+    EXPECT_EQ(out[0], 4);
+    EXPECT_EQ(out[1], 5);
+    EXPECT_EQ(out[2], 0xEE);
+    EXPECT_EQ(reader.pread(out.data(), 8, 5), 0u);
+    EXPECT_EQ(reader.pread(out.data(), 8, 1 << 30), 0u);
+    EXPECT_EQ(reader.pread(out.data(), 8, -1), 0u);
+    EXPECT_TRUE(reader.seek(4));
+    EXPECT_EQ(reader.read(out.data(), 8), 1u);
+    EXPECT_EQ(out[0], 5);
+    EXPECT_EQ(reader.tell(), 5);
+    EXPECT_EQ(reader.read(out.data(), 8), 0u);
+    EXPECT_TRUE(reader.seek(100));
+    EXPECT_EQ(reader.read(out.data(), 8), 0u);
+}
+
+// An OpenEXR file whose chunk offset points outside it is refused, from memory as from disk.
+// With one chunk (4 × 2 px, 16-row ZIP blocks) the offset table is one 64-bit little-endian
+// entry that points just past itself: found here by that property.
+TEST(ImageReadErrors, ExrChunkOffsetPastTheEndIsRefused) {
+    TempDir dir;
+    test::writeImage(dir / "ok.exr", 4, 2, 4, std::vector<float>(4 * 2 * 4, 0.25f), OIIO::TypeDesc::FLOAT);
+    std::vector<std::uint8_t> bytes = test::readBytes(dir / "ok.exr");
+    auto le64 = [&](std::size_t at) {
+        std::uint64_t v = 0;
+        for (int i = 7; i >= 0; --i) v = v << 8 | bytes[at + static_cast<std::size_t>(i)];
+        return v;
+    };
+    std::size_t table = 0;
+    for (std::size_t at = 8; at + 8 <= bytes.size() && table == 0; ++at)
+        if (le64(at) == at + 8) table = at;
+    ASSERT_NE(table, 0u);
+    // 256 MiB on, then −1 (the fuzzer's find: OpenEXR then reads at offset −1).
+    for (const std::uint64_t offset : {std::uint64_t{1} << 28, ~std::uint64_t{0}}) {
+        for (int i = 0; i < 8; ++i) bytes[table + static_cast<std::size_t>(i)] = static_cast<std::uint8_t>(offset >> (8 * i));
+        const std::string fromMemory = inputErrorOf([&] { (void)readImageFromMemory(bytes, "blob"); });
+        EXPECT_EQ(fromMemory.rfind("blob: cannot decode", 0), 0u) << fromMemory;
+        const auto file = test::writeBytes(dir / "far.exr", bytes);
+        const std::string fromFile = inputErrorOf([&] { (void)readImage(file); });
+        EXPECT_EQ(fromFile.rfind(file.string() + ": cannot", 0), 0u) << fromFile;
+    }
 }
 
 } // namespace
