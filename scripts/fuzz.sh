@@ -29,11 +29,23 @@ for t in "${targets[@]}"; do
   work="$BUILD_DIR/corpus/$t"   # the committed seeds plus what this run finds
   mkdir -p "$work"
   echo "== fuzz $t: ${SECONDS_EACH} s"
-  if ! "$BUILD_DIR/tests/fuzz/fuzz_$t" -max_total_time="$SECONDS_EACH" -timeout="$TIMEOUT" -rss_limit_mb="$RSS_MB" \
+  # Sanitizer reports go to a file (log_path), where the decoders' silenced stderr cannot lose them.
+  if ! ASAN_OPTIONS="$ASAN_OPTIONS:log_path=$BUILD_DIR/findings/$t-sanitizer" \
+      UBSAN_OPTIONS="$UBSAN_OPTIONS:log_path=$BUILD_DIR/findings/$t-sanitizer" \
+      "$BUILD_DIR/tests/fuzz/fuzz_$t" -max_total_time="$SECONDS_EACH" -timeout="$TIMEOUT" -rss_limit_mb="$RSS_MB" \
       -max_len=65536 -print_final_stats=1 -artifact_prefix="$BUILD_DIR/findings/$t-" \
       "$work" "tests/fuzz/corpus/$t" > "$BUILD_DIR/findings/$t.log" 2>&1; then
     echo "fuzz $t: FAILED (log: $BUILD_DIR/findings/$t.log)"
     tail -40 "$BUILD_DIR/findings/$t.log"
+    # The decoders' stderr is silenced while they run (io/quiet_stderr.h), so libFuzzer's own
+    # report can be missing from the log: the artifact's name (crash-, oom-, timeout-, leak-)
+    # says what was found, the sanitizer's report is in NAME-sanitizer.PID. Replay:
+    # $BUILD_DIR/tests/fuzz/fuzz_$t FILE.
+    for f in "$BUILD_DIR/findings/$t"-*; do
+      [ -e "$f" ] || continue
+      echo "finding: $f ($(stat -c %s "$f") bytes)"
+      case "$f" in *-sanitizer.*) head -40 "$f" ;; esac
+    done
     status=1
   else
     grep -E "^stat::number_of_executed_units|^#[0-9]+.*DONE" "$BUILD_DIR/findings/$t.log" | tail -2 || true
