@@ -4,13 +4,16 @@
 #include <array>
 #include <cmath>
 #include <cstring>
+#include <fstream>
 #include <memory>
+#include <string_view>
 #include <vector>
 
 #include <OpenImageIO/imageio.h>
 
 #include "core/error.h"
 #include "core/message_text.h"
+#include "io/image_format.h"
 #include "io/image_length_check.h"
 #include "io/memory_reader.h"
 #include "io/quiet_stderr.h"
@@ -203,19 +206,18 @@ OIIO::ImageSpec readConfig() {
     return config;
 }
 
-// Picks a file-name extension for OIIO's decoder choice from the MIME type or magic bytes.
-std::string extensionFor(std::span<const std::uint8_t> b, const std::string& mimeType) {
-    if (mimeType == "image/png") return ".png";
-    if (mimeType == "image/jpeg") return ".jpg";
-    auto starts = [&](std::initializer_list<std::uint8_t> magic) {
-        return b.size() >= magic.size() && std::equal(magic.begin(), magic.end(), b.begin());
-    };
-    if (starts({0x89, 'P', 'N', 'G'})) return ".png";
-    if (starts({0xFF, 0xD8, 0xFF})) return ".jpg";
-    if (starts({'B', 'M'})) return ".bmp";
-    if (starts({'I', 'I', 42, 0}) || starts({'M', 'M', 0, 42})) return ".tif";
-    if (starts({0x76, 0x2F, 0x31, 0x01})) return ".exr";
-    return {};
+// Opens an image with one plugin (no fallback to the others); throws InputError
+// "PREFIX: reason" when the plugin cannot open it.
+std::unique_ptr<OIIO::ImageInput> openWith(std::string_view plugin, const std::string& openName,
+                                           const OIIO::ImageSpec& config, OIIO::Filesystem::IOProxy* proxy,
+                                           const std::string& prefix) {
+    auto in = OIIO::ImageInput::create(plugin, false, &config, proxy);
+    if (!in) throw InputError(prefix + escapeText(oiioReason(nullptr), 400));
+    if (proxy != nullptr && !in->set_ioproxy(proxy))
+        throw InputError(prefix + "the " + std::string(plugin) + " decoder cannot read from memory");
+    OIIO::ImageSpec spec;
+    if (!in->open(openName, spec, config)) throw InputError(prefix + escapeText(oiioReason(in.get()), 400));
+    return in;
 }
 
 } // namespace
@@ -225,23 +227,28 @@ Image8 readImage(const std::filesystem::path& path, int maxSidePx) {
     std::error_code ec;
     if (!std::filesystem::exists(path, ec)) throw InputError(name + ": no such file");
     if (!std::filesystem::is_regular_file(path, ec)) throw InputError(name + ": not a regular file");
+    if (!std::ifstream(path, std::ios::binary)) throw InputError(name + ": cannot open for reading");
+    const std::string_view plugin = imagePluginForFile(path);
+    if (plugin.empty()) throw InputError(name + ": unrecognised image format; " + kFileImageFormats);
     if (const std::string problem = imageFileLengthProblem(path); !problem.empty())
         throw InputError(name + ": cannot read image: " + problem);
     const OIIO::ImageSpec config = readConfig();
     const QuietStderr quiet;
-    auto in = OIIO::ImageInput::open(path.string(), &config);
-    if (!in) throw InputError(name + ": cannot read image: " + escapeText(oiioReason(nullptr), 400));
+    const auto in = openWith(plugin, path.string(), config, nullptr, name + ": cannot read image: ");
     return decode(*in, name, maxSidePx);
 }
 
 Image8 readImageFromMemory(std::span<const std::uint8_t> bytes, const std::string& name,
                                    const std::string& mimeType, int maxSidePx) {
     if (bytes.empty()) throw InputError(name + ": image data is empty");
-    const std::string ext = extensionFor(bytes, mimeType);
-    if (ext.empty())
+    // The bytes decide where they say (glTF files in the wild name JPEGs image/png); the MIME
+    // type picks the decoder of bytes with no known magic number, which then gives its reason.
+    std::string_view plugin = imagePluginByMagic(bytes);
+    if (plugin.empty()) plugin = mimeType == "image/png" ? "png" : mimeType == "image/jpeg" ? "jpeg" : "";
+    if (plugin.empty())
         throw InputError(name + ": unrecognised image encoding" +
-                         (mimeType.empty() ? std::string() : " (mimeType " + quotedText(mimeType) + ")") +
-                         "; PNG, JPEG, BMP, TIFF and EXR are supported");
+                         (mimeType.empty() ? std::string() : " (mimeType " + quotedText(mimeType) + ")") + "; " +
+                         kMemoryImageFormats);
     if (const std::string problem = imageLengthProblem(bytes); !problem.empty())
         throw InputError(name + ": cannot decode image: " + problem);
     MemoryReader reader(bytes);
@@ -250,8 +257,7 @@ Image8 readImageFromMemory(std::span<const std::uint8_t> bytes, const std::strin
     void* proxy = &reader;
     config.attribute("oiio:ioproxy", OIIO::TypeDesc::PTR, &proxy);
     const QuietStderr quiet;
-    auto in = OIIO::ImageInput::open("memory" + ext, &config, &reader);
-    if (!in) throw InputError(name + ": cannot decode image: " + escapeText(oiioReason(nullptr), 400));
+    const auto in = openWith(plugin, "memory", config, &reader, name + ": cannot decode image: ");
     return decode(*in, name, maxSidePx);
 }
 

@@ -1,5 +1,9 @@
-// Reads any image OpenImageIO can decode (PNG, JPEG, TIFF, EXR, HDR, BMP, TGA, ...) into the
-// RGBA8 sRGB form (io/image.h) that scene textures use.
+// Reads PNG, JPEG, BMP, TIFF, OpenEXR, Radiance HDR and TGA images through OpenImageIO into the
+// RGBA8 sRGB form (io/image.h) that scene textures use. The format is recognised from the file's
+// magic number (TGA, which has none, from the extension ".tga") and only that format's decoder
+// reads it: OpenImageIO on its own would hand an image its decoder cannot open to every plugin it
+// has (FFmpeg, DICOM, OpenVDB, camera raw, ...). Block lengths are checked before the decoder
+// reads them (io/image_length_check.h).
 #pragma once
 
 #include <cstddef>
@@ -30,12 +34,13 @@ inline constexpr int kMaxTextureSidePx = 4096;
 // result plus a few MiB, never the file's full-resolution RGBA. Decoder libraries' own stderr
 // output is silenced (io/quiet_stderr.h); their reason is in the message.
 // Image8::name is the path. Throws InputError "FILE: reason" (OIIO's reason where it gives
-// one) for a missing, unreadable, undecodable, deep or oversized image.
+// one) for a missing, unreadable, unrecognised, undecodable, deep or oversized image.
 [[nodiscard]] Image8 readImage(const std::filesystem::path& path, int maxSidePx = kMaxTextureSidePx);
 
 // The same for an encoded image held in memory (e.g. a glTF image in a buffer view or data
-// URI). `name` is used in messages and as Image8::name; `mimeType` ("image/png",
-// "image/jpeg", or empty to detect from the bytes) picks the decoder.
+// URI), read through io/memory_reader.h. `name` is used in messages and as Image8::name;
+// the bytes' magic number picks the decoder (PNG, JPEG, BMP, TIFF or OpenEXR), or, for bytes
+// without one, `mimeType` ("image/png", "image/jpeg"; empty: refused).
 [[nodiscard]] Image8 readImageFromMemory(std::span<const std::uint8_t> bytes,
                                                  const std::string& name,
                                                  const std::string& mimeType = {},

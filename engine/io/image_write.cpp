@@ -9,6 +9,7 @@
 #include <OpenImageIO/imageio.h>
 
 #include "core/field_error.h"
+#include "io/image_format.h"
 #include "io/image_length_check.h"
 
 namespace eyesim::io {
@@ -130,10 +131,14 @@ void writeExr(const std::filesystem::path& path, int width, int height, std::spa
 }
 
 ImageMetadata readImageMetadata(const std::filesystem::path& path) {
+    const std::string_view plugin = imagePluginForFile(path);
+    if (plugin.empty()) throw InputError("cannot read '" + path.string() + "': unrecognised image format; " + kFileImageFormats);
     if (const std::string problem = imageFileLengthProblem(path); !problem.empty())
         throw InputError("cannot read '" + path.string() + "': " + problem);
-    auto in = OIIO::ImageInput::open(path.string());
-    if (!in) throw InputError("cannot read '" + path.string() + "': " + OIIO::geterror());
+    auto in = OIIO::ImageInput::create(plugin);
+    OIIO::ImageSpec spec;
+    if (!in || !in->open(path.string(), spec))
+        throw InputError("cannot read '" + path.string() + "': " + (in ? in->geterror() : OIIO::geterror()));
     ImageMetadata result;
     for (const auto& param : in->spec().extra_attribs) {
         if (param.type() == OIIO::TypeDesc::STRING) result.emplace_back(param.name().string(), param.get_string());

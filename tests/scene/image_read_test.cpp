@@ -70,6 +70,38 @@ TEST(ImageRead, FromMemoryMatchesFromFile) {
     EXPECT_EQ(b.name, "embedded");
 }
 
+// Each supported format is read by its own decoder, recognised by its magic number (TGA, which
+// has none, by its extension), and an image in memory decodes as the same file does.
+TEST(ImageRead, EachFormatByItsOwnDecoder) {
+    TempDir dir;
+    std::vector<std::uint8_t> px(4 * 2 * 3);
+    for (std::size_t i = 0; i < px.size(); ++i) px[i] = static_cast<std::uint8_t>(20 + i * 9);
+    for (const char* file : {"a.png", "a.bmp", "a.tif", "a.tga"}) {
+        test::writeImage(dir / file, 4, 2, 3, px, OIIO::TypeDesc::UINT8);
+        const io::Image8 t = readImage(dir / file);
+        ASSERT_EQ(t.rgba.size(), 4u * 2u * 4u) << file;
+        for (std::size_t i = 0; i < 8; ++i)
+            for (std::size_t c = 0; c < 3; ++c) EXPECT_EQ(t.rgba[i * 4 + c], px[i * 3 + c]) << file << " pixel " << i;
+    }
+    // Float formats: linear 0.5 → sRGB 188 (IEC 61966-2-1), as FloatIsLinearAndSrgbEncoded.
+    for (const char* file : {"f.exr", "f.hdr"}) {
+        test::writeImage(dir / file, 1, 1, 3, std::vector<float>{0.5f, 0.5f, 0.5f}, OIIO::TypeDesc::FLOAT);
+        EXPECT_EQ(readImage(dir / file).rgba, (std::vector<std::uint8_t>{188, 188, 188, 255})) << file;
+    }
+    // The bytes decide, not the name: a PNG named .dat or .tga is read as PNG.
+    const std::vector<std::uint8_t> png = test::readBytes(dir / "a.png");
+    EXPECT_EQ(readImage(test::writeBytes(dir / "png.dat", png)).rgba, readImage(dir / "a.png").rgba);
+    EXPECT_EQ(readImage(test::writeBytes(dir / "png.tga", png)).rgba, readImage(dir / "a.png").rgba);
+    // From memory: the formats with a magic number.
+    test::writeImage(dir / "a.jpg", 4, 2, 3, px, OIIO::TypeDesc::UINT8);
+    for (const char* file : {"a.png", "a.jpg", "a.bmp", "a.tif", "f.exr"})
+        EXPECT_EQ(readImageFromMemory(test::readBytes(dir / file), "blob").rgba, readImage(dir / file).rgba) << file;
+    // A JPEG labelled image/png (as some glTF exporters write) is still read as the JPEG it is.
+    EXPECT_EQ(readImageFromMemory(test::readBytes(dir / "a.jpg"), "blob", "image/png").rgba, readImage(dir / "a.jpg").rgba);
+    EXPECT_EQ(inputErrorOf([&] { (void)readImageFromMemory(test::readBytes(dir / "a.tga"), "blob"); }),
+              "blob: unrecognised image encoding; PNG, JPEG, BMP, TIFF and OpenEXR are supported");
+}
+
 // A PNG whose header claims `width`×`height` RGBA8, followed by a junk IDAT: enough for OIIO
 // to open it and report its size, not to decode it.
 std::vector<std::uint8_t> pngHeaderOnly(std::uint32_t width, std::uint32_t height) {
@@ -116,9 +148,10 @@ TEST(ImageReadErrors, OversizedImagesAreRefusedFromTheHeader) {
 TEST(ImageReadErrors, MissingUndecodableAndTruncated) {
     TempDir dir;
     EXPECT_NE(inputErrorOf([&] { (void)readImage(dir / "none.png"); }).find("none.png: no such file"), std::string::npos);
+    // Junk under an image's name: no plugin is asked to try it.
     const auto junk = test::writeFile(dir / "junk.png", "this is not an image");
-    const std::string j = inputErrorOf([&] { (void)readImage(junk); });
-    EXPECT_NE(j.find("junk.png: cannot read image: "), std::string::npos) << j;
+    EXPECT_EQ(inputErrorOf([&] { (void)readImage(junk); }),
+              junk.string() + ": unrecognised image format; PNG, JPEG, BMP, TIFF, OpenEXR, Radiance HDR and TGA (.tga) are supported");
 
     // A real PNG cut in half: the header opens, the pixels do not decode.
     std::vector<std::uint8_t> px(64 * 64 * 3);
