@@ -8,12 +8,13 @@
 #include <vector>
 
 #include "core/message_text.h"
+#include "io/image_format.h"
 
 namespace eyesim::io {
 namespace {
 
-constexpr std::array<std::uint8_t, 8> kPngSignature{0x89, 'P', 'N', 'G', 0x0D, 0x0A, 0x1A, 0x0A};
-constexpr std::array<std::uint8_t, 4> kExrMagic{0x76, 0x2F, 0x31, 0x01};
+constexpr std::uint64_t kPngFirstChunkAt = 8; // after the signature
+constexpr std::uint64_t kExrVersionAt = 4;    // after the magic number
 constexpr std::uint32_t kExrMultiPartFlag = 1u << 12;
 constexpr std::uint64_t kPngMaxChunkLength = 0x7FFFFFFFu; // PNG 5.3: at most 2^31 − 1
 // The longest zero-terminated attribute or type name looked for (OpenEXR allows 255 bytes).
@@ -39,7 +40,7 @@ std::string tooLong(const std::string& what, std::uint64_t at, std::int64_t decl
 }
 
 std::string pngProblem(const ReadAt& read, std::uint64_t fileSize) {
-    std::uint64_t at = kPngSignature.size();
+    std::uint64_t at = kPngFirstChunkAt;
     std::array<std::uint8_t, 8> head{}; // length, type
     while (at + head.size() <= fileSize && read(at, head)) {
         const std::uint64_t length = be32(head.data());
@@ -57,7 +58,7 @@ std::string pngProblem(const ReadAt& read, std::uint64_t fileSize) {
 
 std::string exrProblem(const ReadAt& read, std::uint64_t fileSize) {
     std::array<std::uint8_t, 4> version{};
-    if (!read(kExrMagic.size(), version)) return {};
+    if (!read(kExrVersionAt, version)) return {};
     const bool multiPart = (le32(version.data()) & kExrMultiPartFlag) != 0;
     // The zero-terminated string at `at`: its length, or npos when no zero byte is near.
     std::vector<std::uint8_t> window(kExrMaxNameBytes);
@@ -68,7 +69,7 @@ std::string exrProblem(const ReadAt& read, std::uint64_t fileSize) {
         return zero == window.begin() + static_cast<std::ptrdiff_t>(n) ? std::string_view::npos
                                                                         : static_cast<std::size_t>(zero - window.begin());
     };
-    std::uint64_t at = kExrMagic.size() + version.size();
+    std::uint64_t at = kExrVersionAt + version.size();
     std::array<std::uint8_t, 1> byte{};
     while (at < fileSize && read(at, byte)) {
         // One header: attributes until a zero byte.
@@ -97,10 +98,11 @@ std::string exrProblem(const ReadAt& read, std::uint64_t fileSize) {
 }
 
 std::string lengthProblem(const ReadAt& read, std::uint64_t fileSize) {
-    std::array<std::uint8_t, 8> magic{};
-    if (fileSize < magic.size() || !read(0, magic)) return {};
-    if (std::equal(kPngSignature.begin(), kPngSignature.end(), magic.begin())) return pngProblem(read, fileSize);
-    if (std::equal(kExrMagic.begin(), kExrMagic.end(), magic.begin())) return exrProblem(read, fileSize);
+    std::array<std::uint8_t, 8> head{};
+    if (fileSize < head.size() || !read(0, head)) return {};
+    const std::string_view plugin = imagePluginByMagic(head);
+    if (plugin == "png") return pngProblem(read, fileSize);
+    if (plugin == "openexr") return exrProblem(read, fileSize);
     return {};
 }
 
