@@ -181,6 +181,11 @@ std::vector<std::uint8_t> withLe32(std::vector<std::uint8_t> bytes, std::size_t 
     for (int i = 0; i < 4; ++i) bytes[at + static_cast<std::size_t>(i)] = static_cast<std::uint8_t>(v >> (8 * i));
     return bytes;
 }
+std::uint32_t le32At(const std::vector<std::uint8_t>& bytes, std::size_t at) {
+    std::uint32_t v = 0;
+    for (int i = 3; i >= 0; --i) v = v << 8 | bytes[at + static_cast<std::size_t>(i)];
+    return v;
+}
 std::size_t find(const std::vector<std::uint8_t>& bytes, const std::string& key) {
     const auto at = std::search(bytes.begin(), bytes.end(), key.begin(), key.end());
     return at == bytes.end() ? std::string::npos : static_cast<std::size_t>(at - bytes.begin());
@@ -210,6 +215,40 @@ TEST(ImageReadErrors, ExrAttributeLongerThanTheFileIsRefused) {
     EXPECT_NE(imageLengthProblem(withLe32(good, sizeAt, static_cast<std::uint32_t>(after + 1))), "");
     EXPECT_EQ(imageLengthProblem(withLe32(good, sizeAt, static_cast<std::uint32_t>(after))), "");
     EXPECT_NE(imageLengthProblem(withLe32(good, sizeAt, 0xFFFFFFFFu)).find("declares -1 bytes"), std::string::npos);
+}
+
+// A multi-part OpenEXR file (version bit 12) has one header per part, each with its own
+// attributes: the second part's are checked too. Its "channels" attribute is the second one in
+// the file.
+TEST(ImageReadErrors, ExrSecondPartAttributeLongerThanTheFileIsRefused) {
+    TempDir dir;
+    const auto path = dir / "two.exr";
+    {
+        auto out = OIIO::ImageOutput::create(path.string());
+        ASSERT_TRUE(out);
+        ASSERT_TRUE(out->supports("multiimage"));
+        OIIO::ImageSpec specs[2] = {OIIO::ImageSpec(2, 2, 3, OIIO::TypeDesc::FLOAT), OIIO::ImageSpec(2, 2, 3, OIIO::TypeDesc::FLOAT)};
+        specs[0].attribute("oiio:subimagename", "a");
+        specs[1].attribute("oiio:subimagename", "b");
+        const std::vector<float> px(2 * 2 * 3, 0.5f);
+        ASSERT_TRUE(out->open(path.string(), 2, specs)) << out->geterror();
+        ASSERT_TRUE(out->write_image(OIIO::TypeDesc::FLOAT, px.data()));
+        ASSERT_TRUE(out->open(path.string(), specs[1], OIIO::ImageOutput::AppendSubimage)) << out->geterror();
+        ASSERT_TRUE(out->write_image(OIIO::TypeDesc::FLOAT, px.data()));
+        out->close();
+    }
+    const std::vector<std::uint8_t> good = test::readBytes(path);
+    ASSERT_NE(le32At(good, 4) & (1u << 12), 0u) << "not written as multi-part";
+    EXPECT_EQ(imageLengthProblem(good), "");
+    const std::string key = std::string("channels") + '\0' + "chlist" + '\0';
+    const std::size_t first = find(good, key);
+    ASSERT_NE(first, std::string::npos);
+    const auto second = std::search(good.begin() + static_cast<std::ptrdiff_t>(first + 1), good.end(), key.begin(), key.end());
+    ASSERT_NE(second, good.end());
+    const auto nameAt = static_cast<std::size_t>(second - good.begin());
+    const std::string problem = imageLengthProblem(withLe32(good, nameAt + key.size(), 0x7FFFFFF0u));
+    EXPECT_EQ(problem.rfind("OpenEXR header attribute \"channels\" at byte " + std::to_string(nameAt) + " declares 2147483632", 0), 0u)
+        << problem;
 }
 
 TEST(ImageReadErrors, PngChunkLongerThanTheFileIsRefused) {
