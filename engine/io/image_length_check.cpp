@@ -80,9 +80,10 @@ std::string exrProblem(const ReadAt& read, std::uint64_t fileSize) {
             const std::uint64_t typeAt = at + nameLength + 1;
             if (typeAt >= fileSize) return {};
             const std::size_t typeLength = stringLength(typeAt);
+            if (typeLength == std::string_view::npos) return {};
             std::array<std::uint8_t, 4> size{};
             const std::uint64_t sizeAt = typeAt + typeLength + 1;
-            if (typeLength == std::string_view::npos || sizeAt + size.size() > fileSize || !read(sizeAt, size)) return {};
+            if (sizeAt + size.size() > fileSize || !read(sizeAt, size)) return {};
             const auto declared = static_cast<std::int32_t>(le32(size.data()));
             const std::uint64_t after = fileSize - (sizeAt + size.size());
             if (declared < 0 || static_cast<std::uint64_t>(declared) > after)
