@@ -12,6 +12,7 @@
 //   es_lights[]      Light
 //   es_globals       SceneGlobals (sky, ambient, counts)
 //   es_sceneTextures sampler2DArray at texture unit ES_TEXTURE_UNIT_SCENE (sRGB, mipmapped)
+//   es_load*(index)  the shading attributes through texel views (below)
 #ifndef EYESIM_SCENE_BUFFERS_GLSL
 #define EYESIM_SCENE_BUFFERS_GLSL
 
@@ -43,5 +44,68 @@ layout(std430, binding = ES_BINDING_SCENE_GLOBALS) readonly restrict buffer EsSc
 };
 
 layout(binding = ES_TEXTURE_UNIT_SCENE) uniform sampler2DArray es_sceneTextures;
+
+// The same bytes through buffer-texture views (GpuSceneBuffers binds them at units 7–12), which
+// the trace pass's shading reads: llvmpipe runs an SSBO load as one scalar load per lane and
+// component (docs/performance.md), a texel fetch as one gather per 16 bytes. Float views for the
+// all-float structs, RGBA32UI views (uintBitsToFloat, exact) for the mixed ones. Each count is the
+// view's size over the struct's texels, so an index checked against it stays inside the buffer.
+layout(binding = ES_TEXTURE_UNIT_TRI_NORMALS) uniform samplerBuffer es_triNormalTexels;
+layout(binding = ES_TEXTURE_UNIT_TRI_UVS) uniform samplerBuffer es_triUVTexels;
+layout(binding = ES_TEXTURE_UNIT_TRI_INFO) uniform usamplerBuffer es_triInfoTexels;
+layout(binding = ES_TEXTURE_UNIT_MATERIALS) uniform usamplerBuffer es_materialTexels;
+layout(binding = ES_TEXTURE_UNIT_LIGHTS) uniform usamplerBuffer es_lightTexels;
+layout(binding = ES_TEXTURE_UNIT_SCENE_GLOBALS) uniform usamplerBuffer es_globalTexels;
+
+uint es_materialCount() {
+    return uint(textureSize(es_materialTexels)) / 5u;
+}
+
+uint es_lightCount() {
+    return uint(textureSize(es_lightTexels)) / 5u;
+}
+
+TriNormals es_loadTriNormals(uint index) {
+    int base = int(index) * 3;
+    return TriNormals(texelFetch(es_triNormalTexels, base), texelFetch(es_triNormalTexels, base + 1),
+                      texelFetch(es_triNormalTexels, base + 2));
+}
+
+TriUVs es_loadTriUVs(uint index) {
+    int base = int(index) * 2;
+    return TriUVs(texelFetch(es_triUVTexels, base), texelFetch(es_triUVTexels, base + 1));
+}
+
+TriInfo es_loadTriInfo(uint index) {
+    uvec4 a = texelFetch(es_triInfoTexels, int(index));
+    return TriInfo(a.x, a.y, a.z, a.w);
+}
+
+Material es_loadMaterial(uint index) {
+    int base = int(index) * 5;
+    uvec4 a = texelFetch(es_materialTexels, base);
+    uvec4 b = texelFetch(es_materialTexels, base + 1);
+    uvec4 c = texelFetch(es_materialTexels, base + 2);
+    uvec4 d = texelFetch(es_materialTexels, base + 3);
+    uvec4 e = texelFetch(es_materialTexels, base + 4);
+    return Material(uintBitsToFloat(a.xyz), a.w, uintBitsToFloat(b.xyz), uintBitsToFloat(b.w), uintBitsToFloat(c.xyz),
+                    uintBitsToFloat(c.w), uintBitsToFloat(d.xyz), d.w, uintBitsToFloat(e));
+}
+
+Light es_loadLight(uint index) {
+    int base = int(index) * 5;
+    uvec4 a = texelFetch(es_lightTexels, base);
+    uvec4 b = texelFetch(es_lightTexels, base + 1);
+    uvec4 c = texelFetch(es_lightTexels, base + 2);
+    uvec4 d = texelFetch(es_lightTexels, base + 3);
+    uvec4 e = texelFetch(es_lightTexels, base + 4);
+    return Light(uintBitsToFloat(a.xyz), a.w, uintBitsToFloat(b.xyz), uintBitsToFloat(b.w), uintBitsToFloat(c.xyz),
+                 uintBitsToFloat(c.w), uintBitsToFloat(d.xyz), d.w, uintBitsToFloat(e.xyz), e.w);
+}
+
+SceneGlobals es_loadGlobals() {
+    return SceneGlobals(uintBitsToFloat(texelFetch(es_globalTexels, 0)), uintBitsToFloat(texelFetch(es_globalTexels, 1)),
+                        uintBitsToFloat(texelFetch(es_globalTexels, 2)), texelFetch(es_globalTexels, 3));
+}
 
 #endif

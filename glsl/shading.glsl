@@ -37,7 +37,8 @@ uint es_raysCast = 0u;
 // What a ray sees where nothing is hit: the background, blended from straight down to straight up.
 vec3 es_skyRadiance(vec3 dir) {
     float up = clamp(0.5f + 0.5f * dir.y / max(length(dir), 1e-30f), 0.0f, 1.0f);
-    return mix(es_globals.skyBottom.rgb, es_globals.skyTop.rgb, up);
+    SceneGlobals globals = es_loadGlobals();
+    return mix(globals.skyBottom.rgb, globals.skyTop.rgb, up);
 }
 
 // The shading frame at a ray hit.
@@ -46,7 +47,7 @@ struct EsSurface {
     vec3 normal;          // unit geometric normal, on the side the ray came from
     vec3 shadingNormal;   // unit interpolated normal, same side as `normal`
     vec2 uv;              // interpolated texture coordinates
-    uint material;        // index into es_materials (ES_INVALID_INDEX when out of range)
+    uint material;        // index into the materials (ES_INVALID_INDEX when out of range)
     bool backFace;        // the ray met the side the vertex normals point away from
     float textureLod;     // mip level of the ray's footprint (ray cones)
     float offset;         // distance along `normal` that moves a new ray off the surface
@@ -57,9 +58,9 @@ struct EsSurface {
 // Detail Strategies for Real-Time Ray Tracing" (ray cones): λ = Δ0 + log2(width / |n·d|),
 // Δ0 = ½·log2(texel-space area / world area of the triangle).
 EsSurface es_surfaceAt(EsHit hit, vec3 origin, vec3 dir, float coneWidth) {
-    TriVerts v = es_triVerts[hit.triangle];
-    TriNormals n = es_triNormals[hit.triangle];
-    TriUVs t = es_triUVs[hit.triangle];
+    TriVerts v = es_fetchTriangle(hit.triangle);
+    TriNormals n = es_loadTriNormals(hit.triangle);
+    TriUVs t = es_loadTriUVs(hit.triangle);
     float w0 = 1.0f - hit.u - hit.v;
     vec3 unitDir = normalize(dir);
 
@@ -78,12 +79,12 @@ EsSurface es_surfaceAt(EsHit hit, vec3 origin, vec3 dir, float coneWidth) {
     s.normal = ng;
     s.shadingNormal = ns;
     s.uv = w0 * t.uv01.xy + hit.u * t.uv01.zw + hit.v * t.uv2.xy;
-    TriInfo info = es_triInfo[hit.triangle];
-    s.material = (info.material < uint(es_materials.length())) ? info.material : ES_INVALID_INDEX;
+    TriInfo info = es_loadTriInfo(hit.triangle);
+    s.material = (info.material < es_materialCount()) ? info.material : ES_INVALID_INDEX;
 
     s.textureLod = 0.0f;
     if (s.material != ES_INVALID_INDEX) {
-        Material m = es_materials[s.material];
+        Material m = es_loadMaterial(s.material);
         vec2 texSize = vec2(textureSize(es_sceneTextures, 0).xy);
         vec2 d1 = (t.uv01.zw - t.uv01.xy) * m.uvTransform.xy * texSize;
         vec2 d2 = (t.uv2.xy - t.uv01.xy) * m.uvTransform.xy * texSize;
@@ -173,9 +174,9 @@ bool es_shadowed(EsSurface s, vec3 toLight, float distanceToLight) {
 // kind, docs/performance.md attempt 20).
 vec3 es_directLight(Material m, vec3 albedo, EsSurface s, vec3 toEye, uint key) {
     vec3 result = vec3(0.0f);
-    uint lightCount = min(es_globals.counts.w, uint(es_lights.length()));
+    uint lightCount = min(es_loadGlobals().counts.w, es_lightCount());
     for (uint i = 0u; i < lightCount; ++i) {
-        Light light = es_lights[i];
+        Light light = es_loadLight(i);
         bool rect = light.type == ES_LIGHT_RECT;
         uint count = rect ? clamp(light.samples, 1u, 256u) : 1u;
         uint cols = uint(ceil(sqrt(float(count))));
@@ -255,14 +256,14 @@ bool es_whittedStep(inout EsPendingRay ray, inout vec3 radiance, EsHit hit, uint
     bool haveNext = false;
     EsPendingRay next = ray;
     do {
-        if (!hit.hit || hit.triangle >= uint(es_triVerts.length())) {
+        if (!hit.hit || hit.triangle >= es_triangleCount()) {
             radiance += ray.throughput * es_skyRadiance(ray.dir);
             break;
         }
         float pathLength = ray.pathLength + hit.t;
         EsSurface s = es_surfaceAt(hit, ray.origin, ray.dir, coneSpread * pathLength);
         if (s.material == ES_INVALID_INDEX) break;
-        Material m = es_materials[s.material];
+        Material m = es_loadMaterial(s.material);
         bool twoSided = (m.flags & ES_MATERIAL_TWO_SIDED) != 0u;
         bool dielectric = (m.flags & ES_MATERIAL_DIELECTRIC) != 0u;
         // The back of a one-sided surface is black (glass has two sides by nature).
@@ -313,7 +314,7 @@ bool es_whittedStep(inout EsPendingRay ray, inout vec3 radiance, EsHit hit, uint
         // Diffuse + Blinn-Phong: ambient plus every light's direct contribution.
         vec3 albedo = es_surfaceColour(m, s, m.diffuse);
         vec3 toEye = -ray.dir;
-        vec3 local = albedo * es_globals.ambient.rgb + es_directLight(m, albedo, s, toEye, es_hash2(key, ray.depth));
+        vec3 local = albedo * es_loadGlobals().ambient.rgb + es_directLight(m, albedo, s, toEye, es_hash2(key, ray.depth));
         radiance += ray.throughput * local;
     } while (false);
     if (haveNext) {

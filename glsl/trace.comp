@@ -53,11 +53,11 @@ EsHit es_gbufferHit(ivec2 pixel, vec3 origin, vec3 dir, out bool valid) {
     valid = true;
     if (id == 0u) return EsHit(3.0e38f, ES_INVALID_INDEX, 0.0f, 0.0f, false);
     uint triangle = id - 1u;
-    if (triangle >= uint(es_triVerts.length())) {
+    if (triangle >= es_triangleCount()) {
         valid = false;
         return EsHit(3.0e38f, ES_INVALID_INDEX, 0.0f, 0.0f, false);
     }
-    TriVerts v = es_triVerts[triangle];
+    TriVerts v = es_fetchTriangle(triangle);
     vec3 tuv = es_intersectTriangle(es_makeRay(origin, dir), v.v0.xyz, v.v1.xyz, v.v2.xyz);
     valid = tuv.x > 0.0f && tuv.x < 3.0e38f;
     return EsHit(tuv.x, triangle, tuv.y, tuv.z, valid);

@@ -79,8 +79,9 @@ gl::Texture uploadTextures(const TextureArray& textures, std::string_view sceneN
 }
 
 // `buffer` (of `elements` std430 structs, `texelsPerElement` 16-byte texels each) viewed as a
-// buffer texture of `format` (RGBA32F, or RGBA32UI for the packed wide nodes), so traversal can
-// fetch a node or a triangle in whole vec4s.
+// buffer texture of `format` (RGBA32F, or RGBA32UI for the packed wide nodes and the structs that
+// mix floats and integers), so traversal and shading can fetch a node, a triangle or a material
+// in whole vec4s.
 gl::Texture texelView(const gl::Buffer& buffer, std::size_t elements, std::size_t texelsPerElement,
                       std::string_view sceneName, std::string_view bufferName, GLenum format = GL_RGBA32F) {
     const long long texels = static_cast<long long>(elements * texelsPerElement);
@@ -142,6 +143,12 @@ GpuSceneBuffers::GpuSceneBuffers(const GpuScene& scene, std::string_view sceneNa
     wideNodeTexels_ = texelView(wideNodes_, scene.wideNodes.size(), sizeof(gpu::BvhQuantNode) / 16, sceneName, "bvh_wide_nodes",
                                 GL_RGBA32UI);
     triVertTexels_ = texelView(triVerts_, scene.bvh.triVerts.size(), sizeof(gpu::TriVerts) / 16, sceneName, "tri_verts");
+    triNormalTexels_ = texelView(triNormals_, scene.triNormals.size(), sizeof(gpu::TriNormals) / 16, sceneName, "tri_normals");
+    triUVTexels_ = texelView(triUVs_, scene.triUVs.size(), sizeof(gpu::TriUVs) / 16, sceneName, "tri_uvs");
+    triInfoTexels_ = texelView(triInfo_, scene.triInfo.size(), sizeof(gpu::TriInfo) / 16, sceneName, "tri_info", GL_RGBA32UI);
+    materialTexels_ = texelView(materials_, scene.materials.size(), sizeof(gpu::Material) / 16, sceneName, "materials", GL_RGBA32UI);
+    lightTexels_ = texelView(lights_, scene.lights.size(), sizeof(gpu::Light) / 16, sceneName, "lights", GL_RGBA32UI);
+    globalTexels_ = texelView(globals_, 1, sizeof(gpu::SceneGlobals) / 16, sceneName, "globals", GL_RGBA32UI);
     nodeCount_ = scene.bvh.nodes.size();
     triangleCount_ = scene.bvh.triVerts.size();
     materialCount_ = scene.materials.size();
@@ -166,6 +173,12 @@ void GpuSceneBuffers::bind() const {
     glBindTextureUnit(ES_TEXTURE_UNIT_BVH_NODES, nodeTexels_.id());
     glBindTextureUnit(ES_TEXTURE_UNIT_BVH_WIDE_NODES, wideNodeTexels_.id());
     glBindTextureUnit(ES_TEXTURE_UNIT_TRI_VERTS, triVertTexels_.id());
+    glBindTextureUnit(ES_TEXTURE_UNIT_TRI_NORMALS, triNormalTexels_.id());
+    glBindTextureUnit(ES_TEXTURE_UNIT_TRI_UVS, triUVTexels_.id());
+    glBindTextureUnit(ES_TEXTURE_UNIT_TRI_INFO, triInfoTexels_.id());
+    glBindTextureUnit(ES_TEXTURE_UNIT_MATERIALS, materialTexels_.id());
+    glBindTextureUnit(ES_TEXTURE_UNIT_LIGHTS, lightTexels_.id());
+    glBindTextureUnit(ES_TEXTURE_UNIT_SCENE_GLOBALS, globalTexels_.id());
 }
 
 } // namespace eyesim::render

@@ -32,8 +32,9 @@ public:
     GpuSceneBuffers& operator=(GpuSceneBuffers&&) noexcept = default;
 
     // Binds every buffer at its ES_BINDING_* point, the texture array at ES_TEXTURE_UNIT_SCENE
-    // (and its RGBA8 view at ES_TEXTURE_UNIT_SCENE_UNORM), and the node, four-wide node and vertex
-    // buffers' texel views at ES_TEXTURE_UNIT_BVH_NODES / _BVH_WIDE_NODES / _TRI_VERTS.
+    // (and its RGBA8 view at ES_TEXTURE_UNIT_SCENE_UNORM), the node, four-wide node and vertex
+    // buffers' texel views at ES_TEXTURE_UNIT_BVH_NODES / _BVH_WIDE_NODES / _TRI_VERTS, and the
+    // shading attributes' at ES_TEXTURE_UNIT_TRI_NORMALS … _SCENE_GLOBALS.
     void bind() const;
 
     [[nodiscard]] std::size_t nodeCount() const { return nodeCount_; }
@@ -59,6 +60,14 @@ private:
     gl::Texture nodeTexels_;    // nodes_ as an RGBA32F buffer texture
     gl::Texture wideNodeTexels_; // wideNodes_ as an RGBA32UI buffer texture
     gl::Texture triVertTexels_; // triVerts_ as an RGBA32F buffer texture
+    // The shading attributes' views (glsl/scene_buffers.glsl's es_load*): RGBA32F for normals and
+    // uvs, RGBA32UI for triangle info, materials, lights and globals.
+    gl::Texture triNormalTexels_;
+    gl::Texture triUVTexels_;
+    gl::Texture triInfoTexels_;
+    gl::Texture materialTexels_;
+    gl::Texture lightTexels_;
+    gl::Texture globalTexels_;
     std::size_t nodeCount_ = 0;
     std::size_t triangleCount_ = 0;
     std::size_t materialCount_ = 0;

@@ -114,5 +114,9 @@
     ES_TEXTURE_UNIT_COLOUR_SOURCE == ES_TEXTURE_UNIT_SCENE_UNORM
 #error "two samplers share a texture unit"
 #endif
+#if ES_TEXTURE_UNIT_COLOUR_SOURCE >= ES_TEXTURE_UNIT_BVH_NODES || ES_TEXTURE_UNIT_SCENE_UNORM >= ES_TEXTURE_UNIT_BVH_NODES || \
+    ES_TEXTURE_UNIT_TRI_NORMALS <= ES_TEXTURE_UNIT_BVH_WIDE_NODES
+#error "the scene's texel views (units 4-12) overlap a pass's sampler"
+#endif
 
 #endif

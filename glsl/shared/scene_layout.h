@@ -26,6 +26,13 @@
 // Texture unit of the quantised four-wide nodes (BvhQuantNode, 4 RGBA32UI texels each): the
 // closest-hit traversal's node fetch (glsl/bvh_traverse.glsl). Its buffer is only a texture, no SSBO.
 #define ES_TEXTURE_UNIT_BVH_WIDE_NODES 6
+// Texel views of the shading attributes (scene_buffers.glsl's es_load*): 7–12.
+#define ES_TEXTURE_UNIT_TRI_NORMALS 7
+#define ES_TEXTURE_UNIT_TRI_UVS 8
+#define ES_TEXTURE_UNIT_TRI_INFO 9
+#define ES_TEXTURE_UNIT_MATERIALS 10
+#define ES_TEXTURE_UNIT_LIGHTS 11
+#define ES_TEXTURE_UNIT_SCENE_GLOBALS 12
 
 // Traversal bounds: a fixed stack and an iteration cap, so bad data gives a miss, never a hang.
 #define ES_BVH_STACK_SIZE 64
