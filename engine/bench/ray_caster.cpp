@@ -15,19 +15,19 @@ RayCaster::RayCaster(const RayCasterSettings& settings) : settings_(settings) {
         throw InputError("ray caster: workgroup width " + std::to_string(settings_.localSize) +
                          " is outside 1–1024");
     }
-    // Chunks start at multiples of kRayAlignment rays, so every bound range offset is a multiple
-    // of 256 · 16 = 4096 bytes (GL_SHADER_STORAGE_BUFFER_OFFSET_ALIGNMENT is at most 256 in
-    // practice), and one chunk's ray range stays under GL_MAX_SHADER_STORAGE_BLOCK_SIZE.
+    // Chunks start at multiples of kRayAlignment rays, so every view's offset is a multiple of
+    // 256 · 16 = 4096 bytes (GL_TEXTURE_BUFFER_OFFSET_ALIGNMENT is at most 256 in practice), and
+    // one chunk's rays (2 texels each) stay within GL_MAX_TEXTURE_BUFFER_SIZE texels.
     constexpr std::size_t kRayAlignment = 256;
-    GLint64 maxBlockBytes = 0;
-    glGetInteger64v(GL_MAX_SHADER_STORAGE_BLOCK_SIZE, &maxBlockBytes);
+    GLint maxTexels = 0;
+    glGetIntegerv(GL_MAX_TEXTURE_BUFFER_SIZE, &maxTexels);
     GLint offsetAlignment = 0;
-    glGetIntegerv(GL_SHADER_STORAGE_BUFFER_OFFSET_ALIGNMENT, &offsetAlignment);
+    glGetIntegerv(GL_TEXTURE_BUFFER_OFFSET_ALIGNMENT, &offsetAlignment);
     if (offsetAlignment > static_cast<GLint>(kRayAlignment * sizeof(gpu::RayHit))) {
-        throw std::runtime_error("ray caster: GL_SHADER_STORAGE_BUFFER_OFFSET_ALIGNMENT " +
-                                 std::to_string(offsetAlignment) + " is larger than 4096 bytes");
+        throw std::runtime_error("ray caster: GL_TEXTURE_BUFFER_OFFSET_ALIGNMENT " + std::to_string(offsetAlignment) +
+                                 " is larger than 4096 bytes");
     }
-    const std::size_t maxRays = static_cast<std::size_t>(maxBlockBytes) / sizeof(gpu::Ray);
+    const std::size_t maxRays = static_cast<std::size_t>(std::max(maxTexels, 0)) / (sizeof(gpu::Ray) / 16);
     std::size_t perDispatch = std::min(std::max<std::size_t>(settings_.raysPerDispatch, 1), maxRays);
     perDispatch = std::max(kRayAlignment, perDispatch / kRayAlignment * kRayAlignment);
     raysPerDispatch_ = perDispatch;
@@ -40,6 +40,8 @@ void RayCaster::setRays(std::span<const gpu::Ray> rays) {
     rays_ = gl::makeBuffer(rays.size_bytes(), rays.data(), 0);
     hits_ = gl::makeBuffer(rays.size() * sizeof(gpu::RayHit), nullptr, 0);
     rayCount_ = rays.size();
+    rayTexels_ = gl::makeTexture(GL_TEXTURE_BUFFER);
+    hitTexels_ = gl::makeTexture(GL_TEXTURE_BUFFER);
 }
 
 double RayCaster::cast(const render::GpuSceneBuffers& scene, RayQuery query) {
@@ -54,11 +56,12 @@ double RayCaster::castOnBoundScene(RayQuery query) {
     const auto start = std::chrono::steady_clock::now();
     for (std::size_t first = 0; first < rayCount_; first += raysPerDispatch_) {
         const std::size_t count = std::min(raysPerDispatch_, rayCount_ - first);
-        glBindBufferRange(GL_SHADER_STORAGE_BUFFER, ES_BINDING_RAYS, rays_.id(),
-                          static_cast<GLintptr>(first * sizeof(gpu::Ray)), static_cast<GLsizeiptr>(count * sizeof(gpu::Ray)));
-        glBindBufferRange(GL_SHADER_STORAGE_BUFFER, ES_BINDING_HITS, hits_.id(),
-                          static_cast<GLintptr>(first * sizeof(gpu::RayHit)),
-                          static_cast<GLsizeiptr>(count * sizeof(gpu::RayHit)));
+        glTextureBufferRange(rayTexels_.id(), GL_RGBA32F, rays_.id(), static_cast<GLintptr>(first * sizeof(gpu::Ray)),
+                             static_cast<GLsizeiptr>(count * sizeof(gpu::Ray)));
+        glBindTextureUnit(ES_TEXTURE_UNIT_RAYS, rayTexels_.id());
+        glTextureBufferRange(hitTexels_.id(), GL_RGBA32UI, hits_.id(), static_cast<GLintptr>(first * sizeof(gpu::RayHit)),
+                             static_cast<GLsizeiptr>(count * sizeof(gpu::RayHit)));
+        glBindImageTexture(ES_IMAGE_UNIT_HITS, hitTexels_.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32UI);
         glUniform1ui(0, static_cast<GLuint>(count));
         glDispatchCompute(static_cast<GLuint>((count + localSize - 1) / localSize), 1, 1);
     }

@@ -24,7 +24,7 @@ enum class RayQuery { Closest, Any };
 struct RayCasterSettings {
     int localSize = 64;                       // workgroup width (ES_RAYCAST_LOCAL_SIZE), 1–1024
     std::size_t raysPerDispatch = 1u << 20;   // rays per dispatch (rounded down to a multiple of 256, at
-                                              // least 256, at most what one shader storage block holds)
+                                              // least 256, at most what one buffer texture holds)
     gl::Defines defines;                      // extra #defines for raycast.comp (measuring variants)
 };
 
@@ -56,6 +56,8 @@ private:
     gl::Program program_;
     gl::Buffer rays_;
     gl::Buffer hits_;
+    gl::Texture rayTexels_;
+    gl::Texture hitTexels_;
     std::size_t rayCount_ = 0;
     std::size_t raysPerDispatch_ = 0;
 };

@@ -1,9 +1,10 @@
 // The renderer's GPU interface, declared once for C++ (engine/render/renderer.cpp) and GLSL
 // (glsl/trace.comp, gbuffer.*, colour.frag, shading.glsl, glare_*.comp): every binding point, image and texture
 // unit, uniform location, trace mode, work-group size and limit that both sides must agree on.
-// The scene's own bindings are in scene_layout.h (storage 0–7, texture units 0, 4, 5), the eye's
+// The scene's own bindings are in scene_layout.h (storage 0–7, texture units 0, 4–12), the eye's
 // in eye_layout.h (storage 8), the colour pass's block in colour.h (uniform 9) and the ray
-// caster's in ray_layout.h (storage 14, 15); docs/design.md ("The GPU interface") lists them all.
+// caster's in ray_layout.h (texture unit 13, image unit 0); docs/design.md ("The GPU interface")
+// lists them all.
 #ifndef EYESIM_SHARED_PASS_LAYOUT_H
 #define EYESIM_SHARED_PASS_LAYOUT_H
 
@@ -99,8 +100,8 @@
 #if ES_BINDING_EYE <= ES_BINDING_SCENE_GLOBALS
 #error "the eye block's storage binding overlaps the scene's (0–7)"
 #endif
-#if ES_BINDING_RAY_COUNTER <= ES_BINDING_EYE || ES_BINDING_RAY_COUNTER >= 14 || ES_BINDING_RAY_COUNTER == ES_BINDING_GLARE_TWIDDLES
-#error "the ray counter's storage binding overlaps the scene's, the eye's, the glare pass's or the ray caster's (14, 15)"
+#if ES_BINDING_RAY_COUNTER <= ES_BINDING_EYE || ES_BINDING_RAY_COUNTER == ES_BINDING_GLARE_TWIDDLES
+#error "the ray counter's storage binding overlaps the scene's, the eye's or the glare pass's"
 #endif
 #if ES_BINDING_GLARE_TWIDDLES == ES_BINDING_EYE || ES_BINDING_GLARE_TWIDDLES <= ES_BINDING_SCENE_GLOBALS
 #error "the glare twiddle table's storage binding overlaps the scene's or the eye's"

@@ -5,9 +5,10 @@
 
 #include "common.h"
 
-// Shader storage bindings, after the scene's (scene_layout.h 0–7) and the eye's (eye_layout.h 8).
-#define ES_BINDING_RAYS 14
-#define ES_BINDING_HITS 15
+// A dispatch's rays as a buffer texture (RGBA32F, 2 texels a ray) after the scene's texture
+// units (scene_layout.h 0–12), and its hits as a buffer image (RGBA32UI, 1 texel a hit).
+#define ES_TEXTURE_UNIT_RAYS 13
+#define ES_IMAGE_UNIT_HITS 0
 
 // raycast.comp modes (uniform es_mode).
 #define ES_RAYCAST_CLOSEST 0u  // closest hit: t, triangle, u, v
