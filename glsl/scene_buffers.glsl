@@ -81,26 +81,26 @@ TriInfo es_loadTriInfo(uint index) {
     return TriInfo(a.x, a.y, a.z, a.w);
 }
 
-Material es_loadMaterial(uint index) {
+// The 5 texels of element `index` of a view whose elements are 80 bytes (Material, Light).
+void es_fetch80(usamplerBuffer view, uint index, out uvec4 t[5]) {
     int base = int(index) * 5;
-    uvec4 a = texelFetch(es_materialTexels, base);
-    uvec4 b = texelFetch(es_materialTexels, base + 1);
-    uvec4 c = texelFetch(es_materialTexels, base + 2);
-    uvec4 d = texelFetch(es_materialTexels, base + 3);
-    uvec4 e = texelFetch(es_materialTexels, base + 4);
-    return Material(uintBitsToFloat(a.xyz), a.w, uintBitsToFloat(b.xyz), uintBitsToFloat(b.w), uintBitsToFloat(c.xyz),
-                    uintBitsToFloat(c.w), uintBitsToFloat(d.xyz), d.w, uintBitsToFloat(e));
+    for (int k = 0; k < 5; ++k) t[k] = texelFetch(view, base + k);
+}
+
+Material es_loadMaterial(uint index) {
+    uvec4 t[5];
+    es_fetch80(es_materialTexels, index, t);
+    return Material(uintBitsToFloat(t[0].xyz), t[0].w, uintBitsToFloat(t[1].xyz), uintBitsToFloat(t[1].w),
+                    uintBitsToFloat(t[2].xyz), uintBitsToFloat(t[2].w), uintBitsToFloat(t[3].xyz), t[3].w,
+                    uintBitsToFloat(t[4]));
 }
 
 Light es_loadLight(uint index) {
-    int base = int(index) * 5;
-    uvec4 a = texelFetch(es_lightTexels, base);
-    uvec4 b = texelFetch(es_lightTexels, base + 1);
-    uvec4 c = texelFetch(es_lightTexels, base + 2);
-    uvec4 d = texelFetch(es_lightTexels, base + 3);
-    uvec4 e = texelFetch(es_lightTexels, base + 4);
-    return Light(uintBitsToFloat(a.xyz), a.w, uintBitsToFloat(b.xyz), uintBitsToFloat(b.w), uintBitsToFloat(c.xyz),
-                 uintBitsToFloat(c.w), uintBitsToFloat(d.xyz), d.w, uintBitsToFloat(e.xyz), e.w);
+    uvec4 t[5];
+    es_fetch80(es_lightTexels, index, t);
+    return Light(uintBitsToFloat(t[0].xyz), t[0].w, uintBitsToFloat(t[1].xyz), uintBitsToFloat(t[1].w),
+                 uintBitsToFloat(t[2].xyz), uintBitsToFloat(t[2].w), uintBitsToFloat(t[3].xyz), t[3].w,
+                 uintBitsToFloat(t[4].xyz), t[4].w);
 }
 
 SceneGlobals es_loadGlobals() {
