@@ -4,11 +4,15 @@
 #define EYESIM_SHARED_RAY_LAYOUT_H
 
 #include "common.h"
+#include "scene_layout.h"
 
 // A dispatch's rays as a buffer texture (RGBA32F, 2 texels a ray) after the scene's texture
 // units (scene_layout.h 0–12), and its hits as a buffer image (RGBA32UI, 1 texel a hit).
 #define ES_TEXTURE_UNIT_RAYS 13
 #define ES_IMAGE_UNIT_HITS 0
+#if ES_TEXTURE_UNIT_RAYS <= ES_TEXTURE_UNIT_SCENE_GLOBALS
+#error "the ray caster's texture unit overlaps the scene's (0-12)"
+#endif
 
 // raycast.comp modes (uniform es_mode).
 #define ES_RAYCAST_CLOSEST 0u  // closest hit: t, triangle, u, v
